@@ -4,7 +4,7 @@
  * leaves against the one f = 4 leaves. The curves (≈ 0.5 s of bestFactor calls) are computed once per page
  * in a worker; only the marker of the page's [L,E] and r follows the state.
  */
-import type { Trace } from 'plotly.js-gl3d-dist-min';
+import type { Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../embed/figure.ts';
 import { F_RANGE } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';

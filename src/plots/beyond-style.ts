@@ -4,7 +4,7 @@
  * (transparent background, the page's text and grid colours), and colours that read on both the light and
  * the dark theme.
  */
-import type { Layout, PlotlyStatic, Trace } from 'plotly.js-gl3d-dist-min';
+import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView } from '../embed/figure.ts';
 import type { ParamName } from '../state/params.ts';
 import { showMessage } from '../ui/mount.ts';

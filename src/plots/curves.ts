@@ -1,9 +1,9 @@
 /**
  * The two small plots beside Tables 1 and 2 (section "Coplanar L, N, and E"): the required f against ρ
  * (eq. 5) with the paper's points and the f in use, and eq. 6's pixel error over ρ for each r of Table 2,
- * with the paper's points. Plotly 2-D scatter from the gl3d bundle, updated with Plotly.react on f.
+ * with the paper's points. Plotly 2-D scatter, updated with Plotly.react on f.
  */
-import type { Layout, PlotlyGraphDiv, Trace } from 'plotly.js-gl3d-dist-min';
+import type { Layout, PlotlyGraphDiv, Trace } from 'plotly.js/lib/core';
 import type { FigureView } from '../embed/figure.ts';
 import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';

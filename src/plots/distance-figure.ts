@@ -5,7 +5,7 @@
  * surface with the eye at the page's eye distance. Both are computed in workers (a sweep takes from
  * 0.1 s to several seconds) and coalesced by the latest-state runner: a stale sweep is cancelled.
  */
-import type { Layout, PlotlyStatic, Trace } from 'plotly.js-gl3d-dist-min';
+import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { ParamName, State } from '../state/params.ts';
 import { showMessage } from '../ui/mount.ts';
@@ -20,7 +20,7 @@ import {
 } from './distance-data.ts';
 import { heatmapLayout } from './figure5-spec.ts';
 import { createLatestRunner } from './latest.ts';
-import { loadPlotlyCartesian, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
+import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from './surface-data.ts';
 
 /** Settings that change the sweeps, and every setting that changes what the figure draws. */
@@ -217,7 +217,7 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     revision = 0,
     sweeping = false,
     failed = false;
-  const load = async () => (Plotly ??= await loadPlotlyCartesian());
+  const load = async () => (Plotly ??= await loadPlotly());
 
   const drawSweep = async () => {
     const P = await load();

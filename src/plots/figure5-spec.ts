@@ -3,7 +3,7 @@
  * surface with its extreme and the linked-hover marker, and the 2-D heatmap with contours of the same
  * data. Every key is a constant here; only validated numbers go into the values.
  */
-import type { Layout, Trace } from 'plotly.js-gl3d-dist-min';
+import type { Layout, Trace } from 'plotly.js/lib/core';
 import type { MaxError } from '../math/index.ts';
 import type { PlotColors } from './plotly.ts';
 import { fmt, type SurfaceParams } from './surface-data.ts';

@@ -6,7 +6,7 @@
  * whose detail holds the revision, the view, the settings drawn and how long computing, Plotly.react and
  * the next frame took (for tests and the benchmark).
  */
-import type { PlotlyEvent, PlotlyGraphDiv, PlotlyStatic } from 'plotly.js-gl3d-dist-min';
+import type { PlotlyEvent, PlotlyGraphDiv, PlotlyStatic } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { ErrorSurface } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
@@ -22,7 +22,7 @@ import {
   type Figure5Data,
 } from './figure5-spec.ts';
 import { createLatestRunner } from './latest.ts';
-import { hasWebGL, loadPlotlyCartesian, loadPlotly, plotConfig, plotColors, purgePlot } from './plotly.ts';
+import { hasWebGL, loadPlotly, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import {
   computeSurface,
   errorAt,
@@ -155,7 +155,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     const d = dataFor(p);
     const computeMs = performance.now() - t0;
     const colors = plotColors(figure);
-    const Plotly = await (kind === 'surface' ? loadPlotly() : loadPlotlyCartesian());
+    const Plotly = await loadPlotly();
     if (drawn && drawn.kind !== kind) purgePlot(drawn.Plotly, gd);
     const traces = kind === 'surface' ? surfaceTraces(d, colors) : heatmapTraces(d);
     const layout = kind === 'surface' ? surfaceLayout(colors) : heatmapLayout(colors);

@@ -1,24 +1,16 @@
 /**
- * Plotly for the plots, loaded lazily so the spheres draw first: the gl3d bundle (surface, scatter3d and
- * 2-D scatter) for Figure 5's surface and the curves, and the cartesian bundle only for the heatmap (gl3d
- * has no heatmap or contour traces). Also one shared configuration, WebGL detection, and the freeing of
- * a graph div's WebGL contexts.
+ * Plotly for the plots, loaded lazily so the spheres draw first: the site's one bundle (plotly-bundle.ts:
+ * scatter, surface, scatter3d, heatmap, contour). Also one shared configuration, WebGL detection, and the
+ * freeing of a graph div's WebGL contexts.
  */
-import type { PlotlyStatic } from 'plotly.js-gl3d-dist-min';
+import type { PlotlyStatic } from 'plotly.js/lib/core';
 
-let loading3d: Promise<PlotlyStatic> | null = null,
-  loading2d: Promise<PlotlyStatic> | null = null;
+let loading: Promise<PlotlyStatic> | null = null;
 
-/** Plotly's gl3d bundle (surface, scatter3d, scatter), imported on first use and shared by the page. */
+/** The Plotly bundle, imported on first use and shared by the page. */
 export function loadPlotly(): Promise<PlotlyStatic> {
-  loading3d ??= import('plotly.js-gl3d-dist-min').then((m) => m.default);
-  return loading3d;
-}
-
-/** Plotly's cartesian bundle (heatmap, contour; no WebGL needed), imported on first use. */
-export function loadPlotlyCartesian(): Promise<PlotlyStatic> {
-  loading2d ??= import('plotly.js-cartesian-dist-min').then((m) => m.default);
-  return loading2d;
+  loading ??= import('./plotly-bundle.ts').then((m) => m.default);
+  return loading;
 }
 
 let webgl: boolean | null = null;

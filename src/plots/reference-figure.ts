@@ -4,7 +4,7 @@
  * lobe of matching roughness, each 1 at N = H, along the meridian through H and along the plane of L and E,
  * and compareToReference's measure of which is closer over the whole hemisphere.
  */
-import type { Trace } from 'plotly.js-gl3d-dist-min';
+import type { Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { ReferenceComparison } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';

@@ -1,8 +1,9 @@
 /**
- * The part of plotly.js that src/plots uses (the dist-min bundles ship no types). Traces and layouts are
- * plain objects checked by Plotly itself; the graph div gains `data`, `layout` and event methods.
+ * The part of plotly.js that src/plots uses, for the modules of its custom bundle (plotly-bundle.ts; the
+ * CommonJS modules under plotly.js/lib have no types of their own). Traces and layouts are plain objects
+ * checked by Plotly itself; the graph div gains `data`, `layout` and event methods.
  */
-declare module 'plotly.js-gl3d-dist-min' {
+declare module 'plotly.js/lib/core' {
   /** One point of a plotly_hover / plotly_click event. */
   export interface PlotlyPoint {
     x?: unknown;
@@ -35,15 +36,16 @@ declare module 'plotly.js-gl3d-dist-min' {
     react(gd: HTMLElement, data: Trace[], layout?: Layout, config?: Config): Promise<PlotlyGraphDiv>;
     purge(gd: HTMLElement): void;
     restyle(gd: HTMLElement, update: Record<string, unknown>, traces?: number[]): Promise<PlotlyGraphDiv>;
+    /** Adds trace modules (plotly.js/lib/<trace>) to the core. */
+    register(modules: readonly unknown[]): void;
   }
 
   const Plotly: PlotlyStatic;
   export default Plotly;
 }
 
-/** Plotly's cartesian bundle (heatmap, contour, scatter): the same API as the gl3d bundle. */
-declare module 'plotly.js-cartesian-dist-min' {
-  import Plotly from 'plotly.js-gl3d-dist-min';
-  export type * from 'plotly.js-gl3d-dist-min';
-  export default Plotly;
+/** A trace module of plotly.js, registered into the core by plotly-bundle.ts. */
+declare module 'plotly.js/lib/*' {
+  const traceModule: unknown;
+  export default traceModule;
 }

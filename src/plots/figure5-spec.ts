@@ -56,9 +56,8 @@ function angleAxis(title: string, colors: PlotColors): Layout {
   };
 }
 
-/** Figure 5 in 3-D: the surface, the extreme (marker and value, in the text colour) and the sphere marker. */
-export function surfaceTraces(d: Figure5Data, colors: PlotColors): Trace[] {
-  const e = d.extreme;
+/** Figure 5 in 3-D: the surface of Y, with the hover of φ, θ, N, ρ, ν and Y and contour lines every 10°. */
+export function surfaceTraces(d: Figure5Data): Trace[] {
   return [
     {
       type: 'surface',
@@ -77,40 +76,55 @@ export function surfaceTraces(d: Figure5Data, colors: PlotColors): Trace[] {
         z: { highlight: false },
       },
     },
+  ];
+}
+
+/**
+ * The 3-D scene's two marks, as scene annotations (drawn in SVG at their projected points, so they cost
+ * no WebGL program): the extreme of maxPixelError with its value, and the normal hovered on a sphere.
+ */
+export function surfaceMarks(d: Figure5Data, colors: PlotColors): Layout[] {
+  const e = d.extreme;
+  return [
     {
-      type: 'scatter3d',
       name: 'extreme',
-      mode: 'markers+text',
-      x: [e.phiDeg],
-      y: [e.thetaDeg],
-      z: [e.value],
-      text: [fmt(e.value, 2)],
-      textposition: 'top center',
-      textfont: { size: 14 },
-      marker: { size: 5, color: colors.text, symbol: 'diamond' },
-      hovertemplate: `${extremeLabel(e)}<extra>maxPixelError</extra>`,
-      showlegend: false,
+      x: e.phiDeg,
+      y: e.thetaDeg,
+      z: e.value,
+      text: fmt(e.value, 2),
+      hovertext: extremeLabel(e),
+      showarrow: true,
+      arrowhead: 6,
+      arrowcolor: colors.text,
+      ax: 0,
+      ay: -28,
+      font: { size: 14, color: colors.text },
     },
     {
-      type: 'scatter3d',
       name: 'sphere hover',
-      mode: 'markers',
       visible: d.marker !== null,
-      x: [d.marker?.phiDeg ?? 0],
-      y: [d.marker?.thetaDeg ?? 0],
-      z: [d.marker?.y ?? 0],
-      marker: { size: 6, color: '#ffd400', line: { color: '#111', width: 2 } },
-      hovertemplate: 'hovered on a sphere<extra></extra>',
-      showlegend: false,
+      x: d.marker?.phiDeg ?? 0,
+      y: d.marker?.thetaDeg ?? 0,
+      z: d.marker?.y ?? 0,
+      text: 'hovered on a sphere',
+      showarrow: true,
+      arrowhead: 6,
+      arrowwidth: 2,
+      arrowcolor: '#e0a800',
+      ax: 36,
+      ay: 30,
+      bgcolor: '#ffd400',
+      font: { size: 11, color: '#111' },
     },
   ];
 }
 
 /**
- * Figure 5's 3-D layout: axis titles with units, the paper's orientation, the camera kept on updates.
- * The size comes from the graph div's CSS (plots.css), so an embedded figure fills its frame.
+ * Figure 5's 3-D layout: axis titles with units, the paper's orientation, the camera kept on updates,
+ * and the marks of surfaceMarks. The size comes from the graph div's CSS (plots.css), so an embedded
+ * figure fills its frame.
  */
-export function surfaceLayout(colors: PlotColors): Layout {
+export function surfaceLayout(d: Figure5Data, colors: PlotColors): Layout {
   return {
     uirevision: 'figure5',
     margin: { l: 0, r: 0, t: 10, b: 0 },
@@ -123,6 +137,7 @@ export function surfaceLayout(colors: PlotColors): Layout {
       aspectmode: 'manual',
       aspectratio: { x: 1, y: 1, z: 0.6 },
       camera: { eye: { x: 1.3, y: -1.3, z: 0.8 } },
+      annotations: surfaceMarks(d, colors),
     },
   };
 }

@@ -157,8 +157,8 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     const colors = plotColors(figure);
     const Plotly = await loadPlotly();
     if (drawn && drawn.kind !== kind) purgePlot(drawn.Plotly, gd);
-    const traces = kind === 'surface' ? surfaceTraces(d, colors) : heatmapTraces(d);
-    const layout = kind === 'surface' ? surfaceLayout(colors) : heatmapLayout(colors);
+    const traces = kind === 'surface' ? surfaceTraces(d) : heatmapTraces(d);
+    const layout = kind === 'surface' ? surfaceLayout(d, colors) : heatmapLayout(colors);
     gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
     // The text first, so that Plotly sizes the plot to the space the text leaves (embedded figures).
     toggle.textContent = kind === 'surface' ? 'Show as a 2-D heatmap' : 'Show as a 3-D surface';

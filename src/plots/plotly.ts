@@ -1,6 +1,6 @@
 /**
  * Plotly for the plots, loaded lazily so the spheres draw first: the site's one bundle (plotly-bundle.ts:
- * scatter, surface, scatter3d, heatmap, contour). Also one shared configuration, WebGL detection, and the
+ * scatter, surface, heatmap, contour). Also one shared configuration, WebGL detection, and the
  * freeing of a graph div's WebGL contexts.
  */
 import type { PlotlyStatic } from 'plotly.js/lib/core';

@@ -28,13 +28,14 @@ async function withCsp(page: Page): Promise<void> {
   );
 }
 
-/** The traces' types and Figure 5's sphere-hover marker. */
+/** The traces' types and Figure 5's sphere-hover marker (a scene annotation). */
 function figure5(page: Page) {
   return page.evaluate(() => {
     const gd = document.querySelector('.figure5 .js-plotly-plot') as unknown as {
-      data: { type: string; name: string; visible: boolean; x: number[]; y: number[] }[];
+      data: { type: string }[];
+      layout: { scene?: { annotations?: { name: string; visible: boolean; x: number; y: number }[] } };
     };
-    const marker = gd.data.find((t) => t.name === 'sphere hover');
+    const marker = gd.layout.scene?.annotations?.find((a) => a.name === 'sphere hover');
     return { types: gd.data.map((t) => t.type), marker };
   });
 }
@@ -92,9 +93,9 @@ describe('on the article', () => {
         (v) =>
           (
             document.querySelector('.figure5 .js-plotly-plot') as unknown as {
-              data: { name: string; visible: boolean }[];
+              layout: { scene?: { annotations?: { name: string; visible: boolean }[] } };
             }
-          ).data.find((t) => t.name === 'sphere hover')?.visible === v,
+          ).layout.scene?.annotations?.find((a) => a.name === 'sphere hover')?.visible === v,
         visible,
         { timeout: 20_000 },
       );
@@ -103,8 +104,8 @@ describe('on the article', () => {
     const readout = (await page.textContent('.figure5 .plot-readout')) ?? '';
     expect(readout).toContain('Hovered on a sphere');
     const shown = /φ = ([\d.]+)°, θ = ([\d.]+)°/.exec(readout);
-    expect(marker?.x[0]).toBeCloseTo(Number(shown?.[1]), 1);
-    expect(marker?.y[0]).toBeCloseTo(Number(shown?.[2]), 1);
+    expect(marker?.x).toBeCloseTo(Number(shown?.[1]), 1);
+    expect(marker?.y).toBeCloseTo(Number(shown?.[2]), 1);
     await page.mouse.move(box.x + 2, box.y - 20);
     await markerShown(false);
     expect(errors).toEqual([]);

@@ -1,6 +1,6 @@
 /**
  * Figure 5 in the browser (embed.html?fig=surface|heatmap): the Plotly trace is the math module's
- * errorSurface exactly, the extreme marker is maxPixelError's, the heatmap is one click away, hovering
+ * errorSurface exactly, the extreme mark is maxPixelError's, the heatmap is one click away, hovering
  * publishes the normal, and bad parameters are clamped with a note. No console errors anywhere.
  */
 import type { Page } from 'playwright-core';
@@ -27,10 +27,23 @@ function traces(page: Page): Promise<TraceData[]> {
   });
 }
 
-/** A marker trace's first point. */
-function point(t: TraceData | undefined): { x?: number; y?: number; z?: number } {
-  const p = t as unknown as { x: number[]; y: number[]; z: number[] } | undefined;
-  return { x: p?.x[0], y: p?.y[0], z: p?.z[0] };
+interface Mark {
+  name: string;
+  x: number;
+  y: number;
+  z: number;
+  text: string;
+  visible: boolean;
+}
+
+/** The 3-D scene's annotation named `name` (the extreme, or the sphere-hover marker). */
+function mark(page: Page, name: string): Promise<Mark | undefined> {
+  return page.evaluate((n) => {
+    const gd = document.querySelector('.figure5 .js-plotly-plot') as unknown as {
+      layout: { scene?: { annotations?: Mark[] } };
+    };
+    return gd.layout.scene?.annotations?.find((a) => a.name === n);
+  }, name);
 }
 
 /** Expects `t` to be errorSurface for these settings, sample for sample. */
@@ -68,16 +81,17 @@ describe('fig=surface', () => {
     const page = await browser().context.newPage();
     const errors = collectErrors(page);
     await openFigure(page, inject('baseUrl'), 'fig=surface');
-    const [surface, extreme] = await traces(page);
+    const [surface] = await traces(page);
     expect(surface?.type).toBe('surface');
     expectSurface(surface, 90, 10, 4, false);
     const m = maxPixelError(90, 10, 4);
-    expect(extreme?.type).toBe('scatter3d');
-    const at = point(extreme);
-    expect(at.x).toBeCloseTo(m.phiDeg, 9);
-    expect(at.y).toBeCloseTo(m.thetaDeg, 9);
-    expect(at.z).toBeCloseTo(m.value, 9);
-    expect(extreme?.text).toEqual(['63.75']);
+    const extreme = await mark(page, 'extreme');
+    expect(extreme?.x).toBeCloseTo(m.phiDeg, 9);
+    expect(extreme?.y).toBeCloseTo(m.thetaDeg, 9);
+    expect(extreme?.z).toBeCloseTo(m.value, 9);
+    expect(extreme?.text).toBe('63.75');
+    // Plotly drew the mark: its text is in the scene's SVG layer.
+    expect(await page.locator('.figure5 .annotation-text', { hasText: '63.75' }).count()).toBe(1);
     const titles = await page.evaluate(() => {
       const gd = document.querySelector('.figure5 .js-plotly-plot') as unknown as {
         layout: { scene: Record<string, { title: { text: string } }> };
@@ -94,10 +108,10 @@ describe('fig=surface', () => {
     const page = await browser().context.newPage();
     const errors = collectErrors(page);
     await openFigure(page, inject('baseUrl'), 'fig=surface&le=135&r=25&f=3.5&nl=1');
-    const [surface, extreme] = await traces(page);
+    const [surface] = await traces(page);
     expectSurface(surface, 135, 25, 3.5, true);
     // The browser's Math.exp and Math.log may differ from Node's in the last bits of a double.
-    expect(point(extreme).z).toBeCloseTo(maxPixelError(135, 25, 3.5).value, 9);
+    expect((await mark(page, 'extreme'))?.z).toBeCloseTo(maxPixelError(135, 25, 3.5).value, 9);
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -4,6 +4,7 @@ import {
   heatmapLayout,
   heatmapTraces,
   surfaceLayout,
+  surfaceMarks,
   surfaceTraces,
   type Figure5Data,
 } from '../../../src/plots/figure5-spec.ts';
@@ -29,7 +30,7 @@ const colors = { text: 'rgb(0, 0, 0)', grid: '#ccc' };
 
 describe('surfaceTraces', () => {
   it('draws the surface from the arrays, with the hover of φ, θ, N, ρ, ν and Y', () => {
-    const [surface] = surfaceTraces(data, colors);
+    const [surface] = surfaceTraces(data);
     expect(surface).toMatchObject({ type: 'surface', x: data.x, y: data.y, z: data.z, cmid: 0 });
     // Plotly's surface reads customdata as [i][j] for (x[i], y[j]): the transposed rows.
     expect(surface?.customdata).toBe(data.customdataT);
@@ -39,17 +40,20 @@ describe('surfaceTraces', () => {
   });
 
   it('marks the extreme of maxPixelError with its value, and shows the sphere marker only when set', () => {
-    const [, extreme, marker] = surfaceTraces(data, colors);
+    const [extreme, marker] = surfaceMarks(data, colors);
     expect(extreme).toMatchObject({
-      type: 'scatter3d',
-      x: [data.extreme.phiDeg],
-      y: [data.extreme.thetaDeg],
-      z: [data.extreme.value],
-      text: ['63.75'],
+      name: 'extreme',
+      x: data.extreme.phiDeg,
+      y: data.extreme.thetaDeg,
+      z: data.extreme.value,
+      text: '63.75',
+      hovertext: extremeLabel(data.extreme),
     });
     expect(marker?.visible).toBe(false);
-    const [, , shown] = surfaceTraces({ ...data, marker: { phiDeg: 30, thetaDeg: 80, y: 5 } }, colors);
-    expect(shown).toMatchObject({ visible: true, x: [30], y: [80], z: [5] });
+    const [, shown] = surfaceMarks({ ...data, marker: { phiDeg: 30, thetaDeg: 80, y: 5 } }, colors);
+    expect(shown).toMatchObject({ name: 'sphere hover', visible: true, x: 30, y: 80, z: 5 });
+    const scene = (surfaceLayout(data, colors) as { scene: { annotations: unknown } }).scene;
+    expect(scene.annotations).toEqual(surfaceMarks(data, colors));
   });
 
   it('labels the extreme, and says when the cut-off zeroes it', () => {
@@ -60,7 +64,7 @@ describe('surfaceTraces', () => {
 
 describe('layouts', () => {
   it('titles the axes with units and keeps the camera and zoom across updates', () => {
-    const l = surfaceLayout(colors) as {
+    const l = surfaceLayout(data, colors) as {
       uirevision: string;
       scene: Record<string, { title: { text: string } }>;
     };

@@ -12,7 +12,7 @@ import { withSite } from './site-server.ts';
 async function loadOnce(
   page: Page,
   url: string,
-): Promise<{ first: number; all: number; jsBeforeFirst: number }> {
+): Promise<{ first: number; all: number; jsBeforeFirst: number; waits: Map<string, number> }> {
   const scripts: { at: number; bytes: Promise<number> }[] = [];
   const onResponse = (res: import('playwright-core').Response) => {
     if (res.request().resourceType() !== 'script' && !res.url().endsWith('.js')) return;
@@ -33,16 +33,19 @@ async function loadOnce(
   const names = await page
     .locator('[data-figure]')
     .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.figure));
-  for (const [k] of names.entries()) {
+  const waits = new Map<string, number>();
+  for (const [k, name] of names.entries()) {
     const fig = page.locator('[data-figure]').nth(k);
+    const at = Date.now();
     await fig.scrollIntoViewIfNeeded();
     await fig.locator('xpath=self::*[@data-ready="true"]').waitFor({ timeout: 30_000 });
+    waits.set(`${k + 1}. ${name ?? '?'}`, Date.now() - at);
   }
   const all = Date.now() - t0;
   page.off('response', onResponse);
   let jsBeforeFirst = 0;
   for (const s of scripts) if (s.at <= firstAt) jsBeforeFirst += await s.bytes;
-  return { first, all, jsBeforeFirst };
+  return { first, all, jsBeforeFirst, waits };
 }
 
 /** Runs the page-load benchmark and prints it; returns whether every budget held. */
@@ -67,6 +70,12 @@ export async function benchSite(runs = 5): Promise<boolean> {
       [js < 250_000, `JS before the first figure: ${(js / 1000).toFixed(1)} kB gzip (budget 250 kB)`],
     ];
     for (const [pass, text] of checks) console.log(`${pass ? 'PASS' : 'FAIL'}  ${text}`);
+    // Where the scroll-through waits: each figure's median time from scrolled-to to ready, longest first.
+    const waits = [...(results[0]?.waits.keys() ?? [])].map(
+      (name) => [name, median(results.map((r) => r.waits.get(name) ?? 0))] as const,
+    );
+    waits.sort((a, b) => b[1] - a[1]);
+    console.log(`      waits, scrolled-to → ready: ${waits.map(([n, t]) => `${n} ${t} ms`).join(', ')}`);
     return checks.every(([pass]) => pass);
   });
 }

@@ -51,7 +51,7 @@ async function loadOnce(
 /** Runs the page-load benchmark and prints it; returns whether every budget held. */
 export async function benchSite(runs = 5): Promise<boolean> {
   return withSite(async (baseUrl, browser) => {
-    const results = [];
+    const results: Awaited<ReturnType<typeof loadOnce>>[] = [];
     for (let k = 0; k < runs; k++) {
       const page = await browser.context.newPage();
       await page.route('**/*', (route) =>

@@ -9,7 +9,10 @@
  *    forces q ≥ |p| cos β / sin β.
  *  - its smallest value has y = 0: N coplanar with L and E (θ = 90°), where
  *    Y⁻(p) = 255((2p² − 1)^r − p^{fr}), the negated eq. 6, whatever [L,E] is.
- * Table 3's entry is whichever extreme has the larger magnitude. Both are found by a scan in
+ * Table 3's entry is whichever extreme has the larger magnitude. With the N·L cut-off, Y counts only where
+ * N·L > 0: on the meridian N·L = p cos β, so p > 0; in the plane, with N·E ≥ 0 (φ in range), the normal at
+ * ν = acos p on L's side of H is drawn for ν ≤ 90° − β (p ≥ sin β), the one away from L for ν < 90° − β.
+ * Both are found by a scan in
  * w = p^m (m = the larger exponent, which spreads the highlight's narrow peak evenly over w) refined by
  * golden-section search. A test checks the reduction against a brute-force search over (φ, θ).
  */
@@ -27,11 +30,12 @@ export interface MaxError {
 
 /**
  * Table 3: the extreme of Y = 255((R·E)^r − (N·H)^{fr}) over all normals with φ, θ ∈ [0°, 180°] that has
- * the largest magnitude, signed, with its (φ, θ). No N·L cut-off. [L,E] = 180° returns the limit (255 at
- * N = [0, 1, 0] as H → [−1, 0, 0]). r = 0 (both models constant 1) gives 0 at the highlight.
+ * the largest magnitude, signed, with its (φ, θ); with `cutoff`, over the normals with N·L > 0 only (Y is
+ * 0 elsewhere). [L,E] = 180° returns the limit (255 at N = [0, 1, 0] as H → [−1, 0, 0]; 0 with the
+ * cut-off, which then zeroes every normal). r = 0 (both models constant 1) gives 0 at the highlight.
  * Throws a RangeError for [L,E] outside [0°, 180°] or a negative or non-finite r or f.
  */
-export function maxPixelError(leDeg: number, r: number, f = 4): MaxError {
+export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): MaxError {
   inRange('le', leDeg, 0, 180);
   exponent('r', r);
   exponent('f', f);
@@ -40,18 +44,22 @@ export function maxPixelError(leDeg: number, r: number, f = 4): MaxError {
     cb2 = Math.cos(b) * Math.cos(b),
     cosLe = Math.cos(2 * b);
   const phiH = 90 - leDeg / 2;
-  if (r === 0) return { value: 0, phiDeg: phiH, thetaDeg: 90 };
+  if (r === 0 || (cutoff && leDeg === 180)) return { value: 0, phiDeg: phiH, thetaDeg: 90 };
   const m = Math.max(n, r, 1);
   const upper = (p: number) => 255 * (clampedPow(2 * cb2 * p * p - cosLe, r) - clampedPow(p, n));
   const lower = (p: number) => 255 * (clampedPow(2 * p * p - 1, r) - clampedPow(p, n));
-  const pUp = argmaxP(upper, m),
-    pLo = argmaxP((p) => -lower(p), m);
+  // With the cut-off, the meridian's search starts just inside N·L > 0 (a drawn normal, not the zeroed
+  // pole), and the plane's at p = sin β.
+  const pUp = argmaxP(upper, m, cutoff ? 1e-9 : 0),
+    pLo = argmaxP((p) => -lower(p), m, cutoff ? Math.sin(b) : 0);
   const yUp = upper(pUp),
     yLo = lower(pLo);
   if (yUp >= -yLo) {
-    // N = p·H + √(1 − p²)·ŷ: θ = acos √(1 − p²), on the meridian through H.
-    return { value: yUp, phiDeg: phiH, thetaDeg: acosDeg(Math.sqrt(1 - pUp * pUp)) };
+    // N = p·H + √(1 − p²)·ŷ: θ = atan2(p, √(1 − p²)), on the meridian through H (exact for p near 0 too).
+    return { value: yUp, phiDeg: phiH, thetaDeg: Math.atan2(pUp, Math.sqrt(1 - pUp * pUp)) / DEG };
   }
-  // N coplanar with L and E at ν = acos p from H, on the side away from L (always inside φ ≤ 180°).
-  return { value: yLo, phiDeg: phiH + acosDeg(pLo), thetaDeg: 90 };
+  // N coplanar with L and E at ν = acos p from H, on the side away from L (always inside φ ≤ 180°), or on
+  // L's side where the cut-off zeroes that one (ν ≥ 90° − β = φ_H).
+  const nu = acosDeg(pLo);
+  return { value: yLo, phiDeg: cutoff && nu >= phiH ? phiH - nu : phiH + nu, thetaDeg: 90 };
 }

@@ -57,11 +57,11 @@ export function minimise1D(
   return best;
 }
 
-/** The p in [0, 1] maximising g, by minimise1D in w = p^m (m, the larger exponent, spreads a narrow peak near p = 1 over w). */
-export function argmaxP(g: (p: number) => number, m: number): number {
+/** The p in [pMin, 1] maximising g, by minimise1D in w = p^m (m, the larger exponent, spreads a narrow peak near p = 1 over w). */
+export function argmaxP(g: (p: number) => number, m: number, pMin = 0): number {
   const inv = 1 / m;
   return Math.pow(
-    minimise1D((w) => -g(Math.pow(w, inv)), 0, 1, 64, 1e-12),
+    minimise1D((w) => -g(Math.pow(w, inv)), Math.pow(pMin, m), 1, 64, 1e-12),
     inv,
   );
 }

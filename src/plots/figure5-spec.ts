@@ -17,7 +17,7 @@ export interface Figure5Data {
   /** customdata[j][i] = [N_x, N_y, N_z, ρ, ν] at (x[i], y[j]), and its transpose for the surface. */
   customdata: number[][][];
   customdataT: number[][][];
-  extreme: MaxError & { cutOff: boolean };
+  extreme: MaxError;
   /** The normal hovered on a sphere, with its Y, or null. */
   marker: { phiDeg: number; thetaDeg: number; y: number } | null;
 }
@@ -39,10 +39,10 @@ const HOVER =
 
 const COLORBAR = { title: { text: 'Y (pixel levels)', side: 'right' }, thickness: 14, len: 0.8 };
 
-/** The extreme's label: its value, where it lies, and whether the cut-off hides it. */
+/** The extreme's label: its value and where it lies. */
 export function extremeLabel(e: Figure5Data['extreme']): string {
   const at = `φ = ${fmt(e.phiDeg, 1)}°, θ = ${fmt(e.thetaDeg, 1)}°`;
-  return `max |Y| = ${fmt(e.value, 2)} at ${at}${e.cutOff ? ' (zeroed by the N·L cut-off)' : ''}`;
+  return `max |Y| = ${fmt(e.value, 2)} at ${at}`;
 }
 
 /** The angle axes' common settings: 0°–180° in 30° steps. */

@@ -103,10 +103,9 @@ export function transpose<T>(rows: readonly (readonly T[])[]): T[][] {
   return Array.from({ length: n }, (_, i) => rows.map((row) => row[i] as T));
 }
 
-/** Table 3's extreme for these settings, and whether the N·L cut-off (if on) zeroes it on the surface. */
-export function surfaceExtreme(p: SurfaceParams): MaxError & { cutOff: boolean } {
-  const m = maxPixelError(p.le, p.r, p.f);
-  return { ...m, cutOff: p.nl && normalInfo(m.phiDeg, m.thetaDeg, p.le).nl <= 0 };
+/** The extreme of the surface drawn: Table 3's entry, over the normals the N·L cut-off (if on) leaves. */
+export function surfaceExtreme(p: SurfaceParams): MaxError {
+  return maxPixelError(p.le, p.r, p.f, p.nl);
 }
 
 /** A hovered (φ, θ) that lies in the paper's range [0°, 180°]², or null (off the surface). */

@@ -18,8 +18,9 @@ export function describeFigure(name: FigureName, s: Readonly<State>): string {
   let text = `${FIGURE_TITLES[name]}.`;
   if (settings.length > 0) text += ` Settings: ${settings.join(', ')}.`;
   if (reads.includes('le') && reads.includes('r')) {
-    // A figure that does not read f (bestf) compares with the paper's f = 4.
-    const m = maxPixelError(s.le, s.r, reads.includes('f') ? s.f : 4);
+    // A figure that does not read f (bestf) compares with the paper's f = 4; one that reads the N·L
+    // cut-off counts only the normals it leaves.
+    const m = maxPixelError(s.le, s.r, reads.includes('f') ? s.f : 4, reads.includes('nl') && s.nl);
     text += ` Largest error over all normals: ${m.value.toFixed(2)} pixel levels at φ = ${m.phiDeg.toFixed(1)}°, θ = ${m.thetaDeg.toFixed(1)}°.`;
   }
   return text;

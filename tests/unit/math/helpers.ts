@@ -79,13 +79,21 @@ export function orthogonalTo(v: V, w: V): V | null {
 }
 
 /** Y = 255((R·E)^r − (N·H)^{fr}) in the paper's frame, from first principles (explicit R and H). */
-export function yReference(leDeg: number, phiDeg: number, thetaDeg: number, r: number, f: number): number {
+export function yReference(
+  leDeg: number,
+  phiDeg: number,
+  thetaDeg: number,
+  r: number,
+  f: number,
+  cutoff = false,
+): number {
   const a = leDeg * DEG;
   const L: V = [-Math.sin(a), 0, Math.cos(a)];
   const E: V = [0, 0, 1];
   const st = Math.sin(thetaDeg * DEG);
   const N: V = [-st * Math.cos(phiDeg * DEG), Math.cos(thetaDeg * DEG), st * Math.sin(phiDeg * DEG)];
   const nl = dot3(N, L);
+  if (cutoff && nl <= 0) return 0;
   const R = lin3(N, 2 * nl, L, -1);
   // H = (L+E)/|L+E|, with its limit [−1, 0, 0] at [L,E] = 180°.
   const H: V = leDeg === 180 ? [-1, 0, 0] : unit3([L[0] + E[0], L[1] + E[1], L[2] + E[2]]);

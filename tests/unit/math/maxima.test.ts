@@ -34,8 +34,8 @@ function refine(y: (phi: number, theta: number) => number, start: Extreme, sign:
  * The extreme of Y with the largest magnitude over φ, θ ∈ [0°, 180°], by brute force: a 181×181 grid
  * (1° steps), then pattern-search refinement from the best few grid-local maxima and minima.
  */
-function bruteForce(le: number, r: number, f: number): Extreme {
-  const y = (phi: number, theta: number) => yReference(le, phi, theta, r, f);
+function bruteForce(le: number, r: number, f: number, cutoff = false): Extreme {
+  const y = (phi: number, theta: number) => yReference(le, phi, theta, r, f, cutoff);
   const n = 181;
   const grid = new Float64Array(n * n);
   for (let j = 0; j < n; j++) for (let i = 0; i < n; i++) grid[j * n + i] = y(i, j);
@@ -113,6 +113,39 @@ describe('maxPixelError against a brute-force search over (φ, θ)', () => {
       }
     });
   }
+});
+
+describe('maxPixelError with the N·L cut-off, against a brute-force search of the zeroed Y', () => {
+  // Without the cut-off these cases' extreme is the coplanar minimum at N·L ≤ 0 (ν ≥ 90° − [L,E]/2).
+  const cases: [number, number, number][] = [
+    [90, 0.5, 4],
+    [100, 1, 1],
+    [120, 1, 2],
+    [150, 0.5, 4],
+    [170, 2, 1],
+    // and cases where it changes nothing.
+    [90, 10, 4],
+    [30, 1, 1],
+    [150, 40, 4],
+  ];
+  for (const [le, r, f] of cases) {
+    it(`[L,E] = ${le}°, r = ${r}, f = ${f}`, () => {
+      const m = maxPixelError(le, r, f, true);
+      const b = bruteForce(le, r, f, true);
+      expect(Math.abs(b.value - m.value)).toBeLessThan(1e-6);
+      // The returned normal is drawn (N·L > 0) and carries the value.
+      expect(Math.abs(yReference(le, m.phiDeg, m.thetaDeg, r, f, true) - m.value)).toBeLessThan(1e-6);
+      // Where the cut-off leaves the plain extreme drawn, it is that extreme; else a smaller one.
+      const plain = maxPixelError(le, r, f);
+      if (Math.abs(yReference(le, plain.phiDeg, plain.thetaDeg, r, f, true) - plain.value) < 1e-9)
+        expect(m.value).toBeCloseTo(plain.value, 9);
+      else expect(Math.abs(m.value)).toBeLessThanOrEqual(Math.abs(plain.value) + 1e-9);
+    });
+  }
+
+  it('is 0 at [L,E] = 180°, where the cut-off zeroes every normal (N·L = −N·E ≤ 0)', () => {
+    expect(maxPixelError(180, 10, 4, true).value).toBe(0);
+  });
 });
 
 describe('maxPixelError against closed forms', () => {

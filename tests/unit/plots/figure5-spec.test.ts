@@ -56,9 +56,8 @@ describe('surfaceTraces', () => {
     expect(scene.annotations).toEqual(surfaceMarks(data, colors));
   });
 
-  it('labels the extreme, and says when the cut-off zeroes it', () => {
+  it('labels the extreme with its value and place', () => {
     expect(extremeLabel(data.extreme)).toBe('max |Y| = 63.75 at φ = 45.0°, θ = 75.0°');
-    expect(extremeLabel({ ...data.extreme, cutOff: true })).toContain('zeroed by the N·L cut-off');
   });
 });
 

@@ -108,11 +108,26 @@ describe('transpose', () => {
 });
 
 describe('surfaceExtreme', () => {
-  it('is maxPixelError, and flags an extreme that the N·L cut-off zeroes', () => {
-    expect(surfaceExtreme(PAPER)).toEqual({ ...maxPixelError(90, 10, 4), cutOff: false });
-    expect(surfaceExtreme({ ...PAPER, nl: true }).cutOff).toBe(false);
-    // At [L,E] = 180° the 255 extreme lies at N = [0, 1, 0], where N·L = 0.
-    expect(surfaceExtreme({ le: 180, r: 10, f: 4, nl: true }).cutOff).toBe(true);
+  it('is maxPixelError, with the N·L cut-off when it is on', () => {
+    expect(surfaceExtreme(PAPER)).toEqual(maxPixelError(90, 10, 4));
+    expect(surfaceExtreme({ ...PAPER, nl: true })).toEqual(maxPixelError(90, 10, 4, true));
+    // At [L,E] = 180° the cut-off zeroes every normal.
+    expect(surfaceExtreme({ le: 180, r: 10, f: 4, nl: true }).value).toBe(0);
+  });
+
+  it('marks a normal the cut-off leaves drawn, and no sample of the drawn surface exceeds it', () => {
+    for (const le of [0, 45, 90, 120, 150, 175])
+      for (const r of [0.5, 1, 3, 10, 40])
+        for (const f of [1, 4]) {
+          const p = { le, r, f, nl: true };
+          const e = surfaceExtreme(p);
+          expect(normalInfo(e.phiDeg, e.thetaDeg, le).nl).toBeGreaterThan(0);
+          const z = computeSurface(p).z;
+          let big = 0;
+          for (const v of z) big = Math.max(big, Math.abs(v));
+          // z is single precision: one rounding of the float32 samples above the exact extreme.
+          expect(big).toBeLessThanOrEqual(Math.abs(e.value) * (1 + 2 ** -23) + 1e-9);
+        }
   });
 });
 

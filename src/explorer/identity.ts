@@ -57,10 +57,12 @@ function build(root: HTMLElement) {
           keyboard: focus the sphere, choose a vector (or press L, E, N) and turn it with the arrow keys
           (5° a press, 1° with Shift).</p>
       </div>
-      <table class="identity-terms">
-        <caption>Eq. 10 term by term, and eq. 11 for M = [L|E|N]</caption>
-        <tbody></tbody>
-      </table>
+      <div class="identity-terms">
+        <table>
+          <caption>Eq. 10 term by term, and eq. 11 for M = [L|E|N]</caption>
+          <tbody></tbody>
+        </table>
+      </div>
     </div>
     <figcaption>Eq. 10, (L·E)² + (E·N)² + (N·L)² − 2(L·E)(E·N)(N·L) − 1 + (L×E·N)² = 0, holds for any three
       unit vectors: MᵀM is the matrix of their dot products, whose determinant is

@@ -70,3 +70,40 @@ describe('embed.html', () => {
     });
   }
 });
+
+describe('fig=identity in a docs author’s frame', () => {
+  it.each([
+    [640, 400],
+    [360, 600],
+    [900, 560],
+  ])(
+    'fits a %i × %i frame: the sphere, its controls and every row of the terms lie inside it',
+    async (w, h) => {
+      const page = await browser().context.newPage();
+      const errors = collectErrors(page);
+      await page.setViewportSize({ width: w, height: h });
+      await openFigure(page, inject('baseUrl'), 'fig=identity');
+      const boxes = await page.evaluate(() => {
+        const box = (el: Element | null) => {
+          const r = el?.getBoundingClientRect();
+          return r ? { top: r.top, bottom: r.bottom, left: r.left, right: r.right } : null;
+        };
+        return {
+          sphere: box(document.querySelector('.identity-sphere .sphere')),
+          reset: box(document.querySelector('.identity-reset')),
+          rows: [...document.querySelectorAll('.identity-terms tr')].map(box),
+        };
+      });
+      expect(boxes.rows.length).toBeGreaterThanOrEqual(12);
+      for (const b of [boxes.sphere, boxes.reset, ...boxes.rows]) {
+        expect(b).not.toBeNull();
+        expect(b?.top).toBeGreaterThanOrEqual(-0.5);
+        expect(b?.left).toBeGreaterThanOrEqual(-0.5);
+        expect(b?.bottom).toBeLessThanOrEqual(h + 0.5);
+        expect(b?.right).toBeLessThanOrEqual(w + 0.5);
+      }
+      expect(errors).toEqual([]);
+      await page.close();
+    },
+  );
+});

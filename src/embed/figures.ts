@@ -1,11 +1,17 @@
 /** Which module draws each figure, loaded only when that figure is asked for. */
 import type { FigureName } from '../state/params.ts';
+import { hasWebGL2 } from '../ui/webgl.ts';
 import type { MountFigure } from './figure.ts';
 
+/** The WebGL 2 figure, or where the browser has none its CPU drawing (scene/cpu-figures.ts). */
+const orCpu =
+  (gl: () => Promise<MountFigure>, cpu: 'mountSphereCpu' | 'mountLabCpu' | 'mountGridCpu') =>
+  (): Promise<MountFigure> => (hasWebGL2() ? gl() : import('../scene/cpu-figures.ts').then((m) => m[cpu]));
+
 export const FIGURE_LOADERS: Partial<Record<FigureName, () => Promise<MountFigure>>> = {
-  lab: () => import('../scene/lab.ts').then((m) => m.mount),
-  sphere: () => import('../scene/sphere.ts').then((m) => m.mount),
-  grid: () => import('../scene/grid.ts').then((m) => m.mount),
+  lab: orCpu(() => import('../scene/lab.ts').then((m) => m.mount), 'mountLabCpu'),
+  sphere: orCpu(() => import('../scene/sphere.ts').then((m) => m.mount), 'mountSphereCpu'),
+  grid: orCpu(() => import('../scene/grid.ts').then((m) => m.mount), 'mountGridCpu'),
   quadrics: () => import('../scene/quadrics.ts').then((m) => m.mount),
   surface: () => import('../plots/figure5.ts').then((m) => m.mountSurface),
   heatmap: () => import('../plots/figure5.ts').then((m) => m.mountHeatmap),

@@ -22,7 +22,8 @@ import {
   type Figure5Data,
 } from './figure5-spec.ts';
 import { createLatestRunner } from './latest.ts';
-import { hasWebGL, loadPlotly, plotConfig, plotColors, purgePlot } from './plotly.ts';
+import { hasWebGL } from '../ui/webgl.ts';
+import { loadPlotly, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import {
   computeSurface,
   errorAt,

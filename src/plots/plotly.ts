@@ -1,7 +1,7 @@
 /**
  * Plotly for the plots, loaded lazily so the spheres draw first: the site's one bundle (plotly-bundle.ts:
- * scatter, surface, heatmap, contour). Also one shared configuration, WebGL detection, and the
- * freeing of a graph div's WebGL contexts.
+ * scatter, surface, heatmap, contour). Also one shared configuration and the freeing of a graph div's
+ * WebGL contexts.
  */
 import type { PlotlyStatic } from 'plotly.js/lib/core';
 
@@ -11,22 +11,6 @@ let loading: Promise<PlotlyStatic> | null = null;
 export function loadPlotly(): Promise<PlotlyStatic> {
   loading ??= import('./plotly-bundle.ts').then((m) => m.default);
   return loading;
-}
-
-let webgl: boolean | null = null;
-
-/** Whether this browser can create a WebGL context (Figure 5's 3-D surface needs one); cached. */
-export function hasWebGL(): boolean {
-  if (webgl === null) {
-    try {
-      const gl = document.createElement('canvas').getContext('webgl');
-      webgl = gl !== null;
-      gl?.getExtension('WEBGL_lose_context')?.loseContext();
-    } catch {
-      webgl = false;
-    }
-  }
-  return webgl;
 }
 
 /**

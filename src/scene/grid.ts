@@ -10,12 +10,11 @@ import type { State } from '../state/params.ts';
 import { createMeshMaterial } from '../shaders/mesh-material.ts';
 import { setSpecular } from '../shaders/specular-uniforms.ts';
 import { createGlView } from './gl-view.ts';
-import { forEachViewport, GRID_CELLS, GRID_LE, GRID_ROWS, PAPER_GRID_R } from './grid-cells.ts';
+import { forEachViewport, GRID_CELLS } from './grid-cells.ts';
+import { createGridFrame } from './grid-frame.ts';
 import { lightDirection } from './lighting.ts';
 import { beginFrame } from './renderer.ts';
 import './scene.css';
-
-const MAX_SIDE = 900;
 
 /** The benchmark's members of the grid's test hook (tests/bench/grid.ts). */
 export interface GridBenchHook {
@@ -23,13 +22,6 @@ export interface GridBenchHook {
   setSide(px: number): void;
   /** Draws the grid now, with our materials or with the MeshPhongMaterial baseline. */
   drawWith(kind: 'ours' | 'phong'): Promise<void>;
-}
-
-/** The row labels for exponent r. */
-function rowLabels(r: number): string[] {
-  return GRID_ROWS.map(({ model, f }) =>
-    model === 're' ? `R.E\nr = ${r}` : `N.H f = ${f}\nn = ${+(f * r).toFixed(4)}`,
-  );
 }
 
 /** Mounts Figure 2 into `root`; resolves once its first frame is drawn. */
@@ -81,27 +73,8 @@ export const mount: MountFigure = (root, store) => {
     } satisfies GridBenchHook,
   });
 
-  const element = document.createElement('div');
-  element.className = 'grid-figure';
-  const corner = document.createElement('div');
-  corner.className = 'grid-corner';
-  corner.textContent = '[L,E]';
-  const heads = document.createElement('div');
-  heads.className = 'grid-heads';
-  for (const le of GRID_LE) heads.appendChild(document.createElement('div')).textContent = `${le}°`;
-  const rows = document.createElement('div');
-  rows.className = 'grid-rows';
-  const rowEls = GRID_ROWS.map(() => rows.appendChild(document.createElement('div')));
-  const paper = document.createElement('button');
-  paper.type = 'button';
-  paper.className = 'grid-paper-r';
-  paper.textContent = `Use the paper’s r = ${PAPER_GRID_R}`;
-  paper.addEventListener('click', () => store.set({ r: PAPER_GRID_R }));
-  // Faint silhouettes over the 25 black spheres (CSS only: the canvas keeps the paper's pixel values).
-  const stage = document.createElement('div');
-  stage.className = 'grid-stage';
-  stage.append(canvas);
-  element.append(corner, heads, rows, stage, paper);
+  const frame = createGridFrame(canvas, store);
+  const element = frame.element;
   root.append(element);
 
   const apply = (s: Readonly<State>) => {
@@ -116,18 +89,15 @@ export const mount: MountFigure = (root, store) => {
         cutoff: true,
       }),
     );
-    rowLabels(s.r).forEach((t, k) => ((rowEls[k] as HTMLElement).textContent = t));
-    paper.disabled = s.r === PAPER_GRID_R;
+    frame.label(s.r);
   };
 
   const resize = () => {
-    // As wide as the column allows and no taller than the window (less the heads and the button).
-    const avail = Math.min((root.clientWidth || MAX_SIDE) - (rows.offsetWidth || 100) - 8, innerHeight - 90);
-    const next = fixedSide || GRID_LE.length * Math.floor(Math.min(MAX_SIDE, Math.max(200, avail)) / 5);
+    const next = fixedSide || frame.fitSide(root);
     if (next === side) return;
     side = next;
     view.renderer.setSize(side, side);
-    element.style.setProperty('--grid-side', `${side}px`);
+    frame.setSide(side);
     view.request();
   };
   const resizer = new ResizeObserver(resize);

@@ -8,6 +8,7 @@ import { describe, expect, inject, it } from 'vitest';
 import { blinnSpecular, EYE, lightInFrame, nhDot } from '../../src/math/index.ts';
 import { collectErrors, launch, openFigure, useBrowser } from './browser.ts';
 import { pixelNormal, readCanvas } from './pixels.ts';
+import { compare } from '../shared/sphere-reference.ts';
 
 const browser = useBrowser();
 
@@ -133,26 +134,52 @@ describe('garbled URL parameters', () => {
   });
 });
 
+/** The RGBA pixels of the 2-D canvas at `selector` (the CPU drawing). */
+async function read2d(page: Page, selector: string) {
+  const { width, height, data } = await page.evaluate((sel) => {
+    const c = document.querySelector<HTMLCanvasElement>(sel);
+    const ctx = c?.getContext('2d');
+    if (!c || !ctx) throw new Error(`no 2-D canvas at ${sel}`);
+    return { width: c.width, height: c.height, data: [...ctx.getImageData(0, 0, c.width, c.height).data] };
+  }, selector);
+  return { width, height, data: new Uint8Array(data) };
+}
+
 describe('without WebGL', () => {
-  it('each three.js figure shows a clear message in its place; the page and its controls still work', async () => {
+  it('the spheres are drawn on the CPU by the math module, with a note; quadrics show a message; controls work', async () => {
     const noGl = await launch(['--disable-webgl', '--disable-3d-apis']);
     try {
       const page = await noGl.context.newPage();
       const errors = collectErrors(page);
-      await openFigure(page, inject('baseUrl'), 'fig=sphere');
-      expect(await page.textContent('#figure .figure-message')).toContain('WebGL 2');
-      expect(await page.locator('#figure canvas').count()).toBe(0);
+      const c = { model: 'nh', le: 60, r: 10, f: 4, nl: false, size: 96 } as const;
+      await openFigure(page, inject('baseUrl'), `fig=sphere&model=nh&le=60&r=10&f=4&size=96`);
+      expect(await page.textContent('#figure .figure-note')).toMatch(/no WebGL 2.*on the CPU/);
+      const cmp = compare(c, await read2d(page, '#figure canvas'), 0.5 + 1e-9);
+      expect(cmp.share).toBe(1);
+      expect(cmp.outsideLit).toBe(0);
 
       await page.goto(new URL('index.html', inject('baseUrl')).href);
       for (const fig of ['lab', 'grid', 'quadrics']) {
         const el = page.locator(`[data-figure="${fig}"]`);
         await el.scrollIntoViewIfNeeded();
         await page.waitForSelector(`[data-figure="${fig}"][data-ready="true"]`, { timeout: 60_000 });
-        expect(await el.locator('.figure-message').textContent()).toContain('WebGL 2');
+        if (fig === 'quadrics')
+          expect(await el.locator('.figure-message').textContent()).toContain('WebGL 2');
+        else {
+          expect(await el.locator('.figure-note').textContent()).toMatch(/no WebGL 2.*on the CPU/);
+          expect(await el.locator('canvas').count()).toBe(1);
+        }
       }
+      // A control change redraws the CPU lab.
+      const before = await read2d(page, '[data-figure="lab"] canvas');
       const le = page.locator('#controls input[type="number"]').first();
       await le.fill('45');
       await page.waitForFunction(() => location.search.includes('le=45'));
+      await page.waitForTimeout(200);
+      const after = await read2d(page, '[data-figure="lab"] canvas');
+      let changed = 0;
+      for (let k = 0; k < before.data.length; k++) if (before.data[k] !== after.data[k]) changed++;
+      expect(changed).toBeGreaterThan(100);
       expect(errors).toEqual([]);
     } finally {
       await noGl.close();

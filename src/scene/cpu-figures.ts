@@ -1,0 +1,155 @@
+/**
+ * The sphere figures without WebGL 2: the exact sphere (fig=sphere), the lab's three spheres and
+ * Figure 2's grid drawn on the CPU by cpu-sphere.ts, from the same lighting as their WebGL versions, into
+ * 2-D canvases that redraw when a setting they show changes. Still images: no dragging or hovering, and
+ * the lab shows the paper's three models only; a note says so.
+ */
+import type { FigureView, MountFigure } from '../embed/figure.ts';
+import { halfVectorInFrame } from '../math/index.ts';
+import type { ParamName, State } from '../state/params.ts';
+import { createControls } from '../ui/controls.ts';
+import { showMessage } from '../ui/mount.ts';
+import { drawSphere, type CpuModel } from './cpu-sphere.ts';
+import { GRID_CELLS, GRID_LE } from './grid-cells.ts';
+import { createGridFrame } from './grid-frame.ts';
+import { errorLegend } from './legend.ts';
+import { eyeDistance, lightDirection, sphereLighting } from './lighting.ts';
+import { LOBE_PANELS, panelTitle } from './lobes.ts';
+import './scene.css';
+
+const NOTE =
+  'This browser gives the page no WebGL 2, so the math module draws these spheres on the CPU instead: ' +
+  'they follow the settings, but cannot be dragged or hovered.';
+
+/** A 2-D canvas of side × side·aspect pixels and its context (a canvas 2-D context never fails to start). */
+function canvas2d(className: string): { canvas: HTMLCanvasElement; ctx: CanvasRenderingContext2D } {
+  const canvas = document.createElement('canvas');
+  canvas.className = className;
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('this browser gives the page neither WebGL 2 nor a 2-D canvas');
+  return { canvas, ctx };
+}
+
+/** Draws one sphere of `size` pixels at (x, y) of `ctx`. */
+function putSphere(
+  ctx: CanvasRenderingContext2D,
+  x: number,
+  y: number,
+  size: number,
+  ...args: [Parameters<typeof drawSphere>[2], CpuModel, number?]
+): void {
+  const image = ctx.createImageData(size, size);
+  drawSphere(image.data, size, ...args);
+  ctx.putImageData(image, x, y);
+}
+
+/** A view that redraws (on the next frame, merged) when one of `used` changes, and removes `el` at the end. */
+function cpuView(el: HTMLElement, used: readonly ParamName[], draw: () => void): FigureView {
+  let frame = 0;
+  draw();
+  return {
+    update(_s, changed) {
+      if (frame || !used.some((n) => changed.has(n))) return;
+      frame = requestAnimationFrame(() => {
+        frame = 0;
+        draw();
+      });
+    },
+    dispose() {
+      cancelAnimationFrame(frame);
+      el.remove();
+    },
+  };
+}
+
+/** fig=sphere on the CPU: the exact sphere at the paper's pixel scale, as sphere.ts draws it. */
+export const mountSphereCpu: MountFigure = (root, store) => {
+  const { canvas, ctx } = canvas2d('exact-sphere');
+  const legend = errorLegend();
+  const element = document.createElement('div');
+  element.append(canvas, legend);
+  root.append(element);
+  showMessage(element, NOTE, 'figure-note');
+  return Promise.resolve(
+    cpuView(element, ['model', 'le', 'r', 'f', 'nl', 'size'], () => {
+      const s = store.get();
+      canvas.width = canvas.height = s.size;
+      canvas.style.width = `${s.size}px`;
+      legend.hidden = s.model !== 'error';
+      putSphere(
+        ctx,
+        0,
+        0,
+        s.size,
+        sphereLighting({ ...s, az: 0, eye: 'inf', light: 'directional' }),
+        s.model,
+      );
+    }),
+  );
+};
+
+/** The lab on the CPU: R.E | N.H | signed error for the page's light and eye, with the light's azimuth control. */
+export const mountLabCpu: MountFigure = (root, store) => {
+  const { canvas, ctx } = canvas2d('lab-canvas');
+  const element = document.createElement('div');
+  element.className = 'lab';
+  const heads = document.createElement('div');
+  heads.className = 'lab-titles';
+  const panels = LOBE_PANELS.paper;
+  const headEls = panels.map(() => heads.appendChild(document.createElement('div')));
+  const controls = createControls(['az'], store, 'Light');
+  // The spheres' faint silhouettes, as the WebGL lab draws them (CSS only).
+  const stage = document.createElement('div');
+  stage.className = 'lab-stage';
+  stage.append(canvas);
+  for (let k = 0; k < 3; k++) {
+    const outline = stage.appendChild(document.createElement('div'));
+    outline.className = 'lab-outline';
+    outline.style.left = `${(100 * k) / 3}%`;
+  }
+  element.append(heads, stage, controls.element, errorLegend());
+  root.append(element);
+  showMessage(element, NOTE, 'figure-note');
+  const view = cpuView(element, ['le', 'az', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist'], () => {
+    const s: Readonly<State> = store.get();
+    const cell = Math.max(96, Math.min(200, Math.floor((root.clientWidth || 600) / 3)));
+    canvas.width = 3 * cell;
+    canvas.height = cell;
+    element.style.setProperty('--lab-cell', `${cell}px`);
+    const light = sphereLighting(s);
+    panels.forEach((p, k) => {
+      (headEls[k] as HTMLElement).textContent = panelTitle(p, s);
+      putSphere(ctx, k * cell, 0, cell, light, p as CpuModel, eyeDistance(s));
+    });
+  });
+  return Promise.resolve({ ...view, dispose: () => (controls.dispose(), view.dispose()) });
+};
+
+/** Figure 2 on the CPU: the 25 spheres of grid-cells.ts, N·L cut-off on, r from the state. */
+export const mountGridCpu: MountFigure = (root, store) => {
+  const { canvas, ctx } = canvas2d('grid-canvas');
+  const frame = createGridFrame(canvas, store);
+  const element = document.createElement('div');
+  element.append(frame.element);
+  root.append(element);
+  showMessage(element, NOTE, 'figure-note');
+  return Promise.resolve(
+    cpuView(element, ['r'], () => {
+      const s = store.get();
+      const side = frame.fitSide(root),
+        size = side / GRID_LE.length;
+      canvas.width = canvas.height = side;
+      frame.setSide(side);
+      frame.label(s.r);
+      for (const c of GRID_CELLS) {
+        const light = {
+          light: lightDirection(c.le, 0),
+          pointLight: false,
+          half: halfVectorInFrame([0, 0, 0], c.le),
+        };
+        const settings = { ...light, constantHalf: true, r: s.r, f: c.f, cutoff: true };
+        putSphere(ctx, c.col * size, c.row * size, size, settings, c.model as CpuModel);
+      }
+    }),
+  );
+};

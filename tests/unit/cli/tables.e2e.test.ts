@@ -9,8 +9,8 @@ import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 
 const repoRoot = fileURLToPath(new URL('../../../', import.meta.url));
-/** shared/ sits beside the repository (here /work/shared, in CI beside the clone). */
-const publishedPath = resolve(repoRoot, '..', 'shared/paper/published-tables.json');
+/** The repository's copy of shared/paper/published-tables.json (compare.test.ts checks it is identical). */
+const publishedPath = resolve(repoRoot, 'src/data/published-tables.json');
 
 interface Published {
   table1: { rho_deg: number[]; f: number[] };

@@ -10,8 +10,8 @@ interface Published {
   table3: { le_deg: number[]; r: number[]; max_error: number[][] };
 }
 
-// shared/ sits beside the repository (here /work/shared next to /work/main; in CI beside the clone).
-const PUBLISHED_URL = new URL('../../../../shared/paper/published-tables.json', import.meta.url);
+// The repository's copy of shared/paper/published-tables.json (compare.test.ts checks it is identical).
+const PUBLISHED_URL = new URL('../../../src/data/published-tables.json', import.meta.url);
 const published = JSON.parse(fs.readFileSync(fileURLToPath(PUBLISHED_URL), 'utf8')) as Published;
 
 /** Decimals printed for a value, at least `min` (JSON drops trailing zeros: 6.40 is stored as 6.4). */

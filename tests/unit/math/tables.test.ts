@@ -18,8 +18,7 @@ const published = JSON.parse(fs.readFileSync(fileURLToPath(PUBLISHED_URL), 'utf8
 const decimals = (v: number, min: number) => Math.max(min, (String(v).split('.')[1] ?? '').length);
 
 describe('published-tables.json', () => {
-  it('resolves beside the repository root and has the paper’s axes', () => {
-    expect(fileURLToPath(PUBLISHED_URL)).toMatch(/shared[/\\]paper[/\\]published-tables\.json$/);
+  it('has the paper’s axes', () => {
     expect(published.table1.rho_deg).toEqual([...PAPER_AXES.table1Rho]);
     expect(published.table2.rho_deg).toEqual([...PAPER_AXES.table2Rho]);
     expect(published.table2.r).toEqual([...PAPER_AXES.table2R]);

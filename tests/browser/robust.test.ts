@@ -170,16 +170,21 @@ describe('without WebGL', () => {
           expect(await el.locator('canvas').count()).toBe(1);
         }
       }
-      // A control change redraws the CPU lab.
-      const before = await read2d(page, '[data-figure="lab"] canvas');
+      // A control change redraws the CPU lab: its R.E sphere is then the math module's for [L,E] = 45°.
       const le = page.locator('#controls input[type="number"]').first();
       await le.fill('45');
       await page.waitForFunction(() => location.search.includes('le=45'));
-      await page.waitForTimeout(200);
-      const after = await read2d(page, '[data-figure="lab"] canvas');
-      let changed = 0;
-      for (let k = 0; k < before.data.length; k++) if (before.data[k] !== after.data[k]) changed++;
-      expect(changed).toBeGreaterThan(100);
+      const cell = (await read2d(page, '[data-figure="lab"] canvas')).height;
+      const re = new Uint8Array(4 * cell * cell);
+      const want = { model: 're', le: 45, r: 10, f: 4, nl: false, size: cell } as const;
+      await expect
+        .poll(async () => {
+          const now = await read2d(page, '[data-figure="lab"] canvas');
+          for (let j = 0; j < cell; j++)
+            re.set(now.data.subarray(4 * j * now.width, 4 * (j * now.width + cell)), 4 * j * cell);
+          return compare(want, { width: cell, height: cell, data: re }, 0.5 + 1e-9).share;
+        })
+        .toBe(1);
       expect(errors).toEqual([]);
     } finally {
       await noGl.close();

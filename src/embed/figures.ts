@@ -5,14 +5,17 @@ import type { MountFigure } from './figure.ts';
 
 /** The WebGL 2 figure, or where the browser has none its CPU drawing (scene/cpu-figures.ts). */
 const orCpu =
-  (gl: () => Promise<MountFigure>, cpu: 'mountSphereCpu' | 'mountLabCpu' | 'mountGridCpu') =>
+  (
+    gl: () => Promise<MountFigure>,
+    cpu: 'mountSphereCpu' | 'mountLabCpu' | 'mountGridCpu' | 'mountQuadricsCpu',
+  ) =>
   (): Promise<MountFigure> => (hasWebGL2() ? gl() : import('../scene/cpu-figures.ts').then((m) => m[cpu]));
 
 export const FIGURE_LOADERS: Partial<Record<FigureName, () => Promise<MountFigure>>> = {
   lab: orCpu(() => import('../scene/lab.ts').then((m) => m.mount), 'mountLabCpu'),
   sphere: orCpu(() => import('../scene/sphere.ts').then((m) => m.mount), 'mountSphereCpu'),
   grid: orCpu(() => import('../scene/grid.ts').then((m) => m.mount), 'mountGridCpu'),
-  quadrics: () => import('../scene/quadrics.ts').then((m) => m.mount),
+  quadrics: orCpu(() => import('../scene/quadrics.ts').then((m) => m.mount), 'mountQuadricsCpu'),
   surface: () => import('../plots/figure5.ts').then((m) => m.mountSurface),
   heatmap: () => import('../plots/figure5.ts').then((m) => m.mountHeatmap),
   table1: () => import('../tables/table-view.ts').then((m) => m.mountTable1),

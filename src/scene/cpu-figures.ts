@@ -1,25 +1,35 @@
 /**
- * The sphere figures without WebGL 2: the exact sphere (fig=sphere), the lab's three spheres and
- * Figure 2's grid drawn on the CPU by cpu-sphere.ts, from the same lighting as their WebGL versions, into
- * 2-D canvases that redraw when a setting they show changes. Still images: no dragging or hovering, and
- * the lab shows the paper's three models only; a note says so.
+ * The three.js figures without WebGL 2: the exact sphere (fig=sphere), the lab's three spheres and
+ * Figure 2's grid drawn on the CPU by cpu-sphere.ts, and Figure 3's meshes by cpu-mesh.ts, from the same
+ * lighting as their WebGL versions, into 2-D canvases that redraw when a setting they show changes. Still
+ * images: no dragging or hovering, and the lab shows the paper's three models only; a note says so.
  */
 import type { FigureView, MountFigure } from '../embed/figure.ts';
 import { halfVectorInFrame } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import { createControls } from '../ui/controls.ts';
 import { showMessage } from '../ui/mount.ts';
-import { drawSphere, type CpuModel } from './cpu-sphere.ts';
+import { rasteriseNormals, shadeNormals, type NormalImage } from './cpu-mesh.ts';
+import { drawSphere, specularColour, type CpuModel } from './cpu-sphere.ts';
 import { GRID_CELLS, GRID_LE } from './grid-cells.ts';
 import { createGridFrame } from './grid-frame.ts';
 import { errorLegend } from './legend.ts';
 import { eyeDistance, lightDirection, sphereLighting } from './lighting.ts';
 import { LOBE_PANELS, panelTitle } from './lobes.ts';
+import {
+  columnLighting,
+  columnX,
+  COLUMNS,
+  createQuadricsFrame,
+  EXPONENTS,
+  MODELS,
+  SHAPES,
+} from './quadrics-frame.ts';
 import './scene.css';
 
 const NOTE =
-  'This browser gives the page no WebGL 2, so the math module draws these spheres on the CPU instead: ' +
-  'they follow the settings, but cannot be dragged or hovered.';
+  'This browser gives the page no WebGL 2, so the math module draws this figure on the CPU instead: ' +
+  'it follows the settings, but cannot be dragged or hovered.';
 
 /** A 2-D canvas of side × side·aspect pixels and its context (a canvas 2-D context never fails to start). */
 function canvas2d(className: string): { canvas: HTMLCanvasElement; ctx: CanvasRenderingContext2D } {
@@ -152,4 +162,45 @@ export const mountGridCpu: MountFigure = (root, store) => {
       }
     }),
   );
+};
+
+/** Figure 3 on the CPU: each shape rasterised once per cell size, then shaded for each column's model and exponent. */
+export const mountQuadricsCpu: MountFigure = async (root, store) => {
+  // three.js for the shapes' geometry only (nothing of it draws here).
+  const meshes = (await import('./quadrics-shapes.ts')).createQuadricMeshes();
+  const arrays = meshes.map((m) => {
+    const g = m.geometry;
+    const positions = g.getAttribute('position').array,
+      normals = g.getAttribute('normal').array;
+    const index = g.index?.array ?? Array.from({ length: positions.length / 3 }, (_, k) => k);
+    return { mesh: { positions, normals, index }, matrix: m.matrixWorld.elements };
+  });
+  const { canvas, ctx } = canvas2d('quadrics-canvas');
+  const frame = createQuadricsFrame(canvas);
+  const element = document.createElement('div');
+  element.append(frame.element);
+  root.append(element);
+  showMessage(element, NOTE, 'figure-note');
+  let rasters: { cell: number; images: NormalImage[] } | null = null;
+  return cpuView(element, ['f'], () => {
+    const s = store.get();
+    const cell = frame.fitCell(root);
+    if (rasters?.cell !== cell)
+      rasters = { cell, images: arrays.map((a) => rasteriseNormals(a.mesh, a.matrix, cell)) };
+    canvas.width = COLUMNS * cell;
+    canvas.height = SHAPES.length * cell;
+    frame.setCell(cell);
+    frame.label(s.f);
+    ctx.fillStyle = '#000';
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    const image = ctx.createImageData(cell, cell);
+    for (let k = 0; k < MODELS.length * EXPONENTS.length; k++) {
+      const light = columnLighting(k, s.f),
+        model = MODELS[Math.floor(k / EXPONENTS.length)] as CpuModel;
+      rasters.images.forEach((img, row) => {
+        shadeNormals(image.data, img, (N) => specularColour(N, N, [0, 0, 1], light, model));
+        ctx.putImageData(image, Math.round(columnX(k) * cell), row * cell);
+      });
+    }
+  });
 };

@@ -134,19 +134,22 @@ describe('garbled URL parameters', () => {
   });
 });
 
-/** The RGBA pixels of the 2-D canvas at `selector` (the CPU drawing). */
+/** The RGBA pixels of the 2-D canvas at `selector` (the CPU drawing), through base64 as readCanvas does. */
 async function read2d(page: Page, selector: string) {
-  const { width, height, data } = await page.evaluate((sel) => {
+  const { width, height, b64 } = await page.evaluate((sel) => {
     const c = document.querySelector<HTMLCanvasElement>(sel);
     const ctx = c?.getContext('2d');
     if (!c || !ctx) throw new Error(`no 2-D canvas at ${sel}`);
-    return { width: c.width, height: c.height, data: [...ctx.getImageData(0, 0, c.width, c.height).data] };
+    const data = ctx.getImageData(0, 0, c.width, c.height).data;
+    let s = '';
+    for (let i = 0; i < data.length; i += 0x8000) s += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    return { width: c.width, height: c.height, b64: btoa(s) };
   }, selector);
-  return { width, height, data: new Uint8Array(data) };
+  return { width, height, data: new Uint8Array(Buffer.from(b64, 'base64')) };
 }
 
 describe('without WebGL', () => {
-  it('the spheres are drawn on the CPU by the math module, with a note; quadrics show a message; controls work', async () => {
+  it('the three.js figures are drawn on the CPU by the math module, with a note; controls work', async () => {
     const noGl = await launch(['--disable-webgl', '--disable-3d-apis']);
     try {
       const page = await noGl.context.newPage();
@@ -163,12 +166,13 @@ describe('without WebGL', () => {
         const el = page.locator(`[data-figure="${fig}"]`);
         await el.scrollIntoViewIfNeeded();
         await page.waitForSelector(`[data-figure="${fig}"][data-ready="true"]`, { timeout: 60_000 });
-        if (fig === 'quadrics')
-          expect(await el.locator('.figure-message').textContent()).toContain('WebGL 2');
-        else {
-          expect(await el.locator('.figure-note').textContent()).toMatch(/no WebGL 2.*on the CPU/);
-          expect(await el.locator('canvas').count()).toBe(1);
-        }
+        expect(await el.locator('.figure-note').textContent()).toMatch(/no WebGL 2.*on the CPU/);
+        expect(await el.locator('canvas').count()).toBe(1);
+        // Something is drawn: the shapes' highlights reach full brightness.
+        const px = await read2d(page, `[data-figure="${fig}"] canvas`);
+        let brightest = 0;
+        for (let k = 0; k < px.data.length; k += 4) brightest = Math.max(brightest, px.data[k] as number);
+        expect(brightest).toBeGreaterThan(200);
       }
       // A control change redraws the CPU lab: its R.E sphere is then the math module's for [L,E] = 45°.
       const le = page.locator('#controls input[type="number"]').first();

@@ -1,6 +1,6 @@
 /**
  * The three.js figures under stress: GPU memory back where it started after 200 parameter changes and a
- * teardown, a redraw after a lost WebGL context is restored, a clear message without WebGL, and garbled
+ * teardown, a redraw after a lost WebGL context is restored, their CPU drawing without WebGL, and garbled
  * URL parameters clamped or defaulted with a visible note.
  */
 import type { Page } from 'playwright-core';

@@ -5,16 +5,15 @@
  * images: no dragging or hovering, and the lab shows the paper's three models only; a note says so.
  */
 import type { FigureView, MountFigure } from '../embed/figure.ts';
-import { halfVectorInFrame } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import { createControls } from '../ui/controls.ts';
 import { showMessage } from '../ui/mount.ts';
 import { rasteriseNormals, shadeNormals, type NormalImage } from './cpu-mesh.ts';
 import { drawSphere, specularColour, type CpuModel } from './cpu-sphere.ts';
-import { GRID_CELLS, GRID_LE } from './grid-cells.ts';
+import { cellLighting, GRID_CELLS, GRID_LE } from './grid-cells.ts';
 import { createGridFrame } from './grid-frame.ts';
 import { errorLegend } from './legend.ts';
-import { eyeDistance, lightDirection, sphereLighting } from './lighting.ts';
+import { eyeDistance, sphereLighting } from './lighting.ts';
 import { LOBE_PANELS, panelTitle } from './lobes.ts';
 import {
   columnLighting,
@@ -31,7 +30,7 @@ const NOTE =
   'This browser gives the page no WebGL 2, so the math module draws this figure on the CPU instead: ' +
   'it follows the settings, but cannot be dragged or hovered.';
 
-/** A 2-D canvas of side × side·aspect pixels and its context (a canvas 2-D context never fails to start). */
+/** A 2-D canvas and its context, which only a browser without 2-D canvases fails to give. */
 function canvas2d(className: string): { canvas: HTMLCanvasElement; ctx: CanvasRenderingContext2D } {
   const canvas = document.createElement('canvas');
   canvas.className = className;
@@ -151,15 +150,8 @@ export const mountGridCpu: MountFigure = (root, store) => {
       canvas.width = canvas.height = side;
       frame.setSide(side);
       frame.label(s.r);
-      for (const c of GRID_CELLS) {
-        const light = {
-          light: lightDirection(c.le, 0),
-          pointLight: false,
-          half: halfVectorInFrame([0, 0, 0], c.le),
-        };
-        const settings = { ...light, constantHalf: true, r: s.r, f: c.f, cutoff: true };
-        putSphere(ctx, c.col * size, c.row * size, size, settings, c.model as CpuModel);
-      }
+      for (const c of GRID_CELLS)
+        putSphere(ctx, c.col * size, c.row * size, size, cellLighting(c, s.r), c.model as CpuModel);
     }),
   );
 };

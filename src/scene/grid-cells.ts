@@ -2,7 +2,9 @@
  * Figure 2's layout (section "Images Relating the Two Lighting Models"): columns [L,E] = 0°, 45°, 90°,
  * 135°, 160°; rows R.E, then N.H with f = 1, 2, 4, 6; E = [0, 0, 1], L = [Lx, 0, Lz], N·L cut-off on.
  */
-import type { Model } from '../shaders/specular-uniforms.ts';
+import { halfVectorInFrame } from '../math/index.ts';
+import type { Model, SpecularSettings } from '../shaders/specular-uniforms.ts';
+import { lightDirection } from './lighting.ts';
 
 export const GRID_LE = [0, 45, 90, 135, 160] as const;
 export const GRID_ROWS: readonly { model: Model; f: number }[] = [
@@ -37,4 +39,17 @@ export function forEachViewport(
 ): void {
   const size = side / GRID_LE.length;
   GRID_CELLS.forEach((cell, k) => each(cell, k, cell.col * size, side - (cell.row + 1) * size, size));
+}
+
+/** A cell's lighting for exponent r: the paper's frame at its [L,E], directional, constant H, N·L cut-off on. */
+export function cellLighting(cell: GridCell, r: number): SpecularSettings {
+  return {
+    light: lightDirection(cell.le, 0),
+    pointLight: false,
+    half: halfVectorInFrame([0, 0, 0], cell.le),
+    constantHalf: true,
+    r,
+    f: cell.f,
+    cutoff: true,
+  };
 }

@@ -5,14 +5,12 @@
  */
 import { Mesh, OrthographicCamera, Scene, SphereGeometry, type WebGLRenderer } from 'three';
 import type { MountFigure } from '../embed/figure.ts';
-import { halfVectorInFrame } from '../math/index.ts';
 import type { State } from '../state/params.ts';
 import { createMeshMaterial } from '../shaders/mesh-material.ts';
 import { setSpecular } from '../shaders/specular-uniforms.ts';
 import { createGlView } from './gl-view.ts';
-import { forEachViewport, GRID_CELLS } from './grid-cells.ts';
+import { cellLighting, forEachViewport, GRID_CELLS } from './grid-cells.ts';
 import { createGridFrame } from './grid-frame.ts';
-import { lightDirection } from './lighting.ts';
 import { beginFrame } from './renderer.ts';
 import './scene.css';
 
@@ -79,15 +77,7 @@ export const mount: MountFigure = (root, store) => {
 
   const apply = (s: Readonly<State>) => {
     GRID_CELLS.forEach((c, k) =>
-      setSpecular(materials[k] as (typeof materials)[number], {
-        light: lightDirection(c.le, 0),
-        pointLight: false,
-        half: halfVectorInFrame([0, 0, 0], c.le),
-        constantHalf: true,
-        r: s.r,
-        f: c.f,
-        cutoff: true,
-      }),
+      setSpecular(materials[k] as (typeof materials)[number], cellLighting(c, s.r)),
     );
     frame.label(s.r);
   };

@@ -122,9 +122,11 @@ export function surfaceMarks(d: Figure5Data, colors: PlotColors): Layout[] {
 /**
  * Figure 5's 3-D layout: axis titles with units, the paper's orientation, the camera kept on updates,
  * and the marks of surfaceMarks. The size comes from the graph div's CSS (plots.css), so an embedded
- * figure fills its frame.
+ * figure fills its frame; in a `narrow` one (a phone) the camera stands further back so that the whole
+ * box fits across.
  */
-export function surfaceLayout(d: Figure5Data, colors: PlotColors): Layout {
+export function surfaceLayout(d: Figure5Data, colors: PlotColors, narrow = false): Layout {
+  const back = narrow ? 1.2 : 1;
   return {
     uirevision: 'figure5',
     margin: { l: 0, r: 0, t: 10, b: 0 },
@@ -136,7 +138,7 @@ export function surfaceLayout(d: Figure5Data, colors: PlotColors): Layout {
       zaxis: { title: { text: 'Y (pixel levels)' }, gridcolor: colors.grid },
       aspectmode: 'manual',
       aspectratio: { x: 1, y: 1, z: 0.6 },
-      camera: { eye: { x: 1.3, y: -1.3, z: 0.8 } },
+      camera: { eye: { x: 1.3 * back, y: -1.3 * back, z: 0.8 * back } },
       annotations: surfaceMarks(d, colors),
     },
   };

@@ -159,7 +159,9 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     const Plotly = await loadPlotly();
     if (drawn && drawn.kind !== kind) purgePlot(drawn.Plotly, gd);
     const traces = kind === 'surface' ? surfaceTraces(d) : heatmapTraces(d);
-    const layout = kind === 'surface' ? surfaceLayout(d, colors) : heatmapLayout(colors);
+    // A phone's column (under 480 px) gets the camera further back (surfaceLayout).
+    const narrow = gd.clientWidth > 0 && gd.clientWidth < 480;
+    const layout = kind === 'surface' ? surfaceLayout(d, colors, narrow) : heatmapLayout(colors);
     gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
     // The text first, so that Plotly sizes the plot to the space the text leaves (embedded figures).
     toggle.textContent = kind === 'surface' ? 'Show as a 2-D heatmap' : 'Show as a 3-D surface';

@@ -76,6 +76,16 @@ describe('layouts', () => {
     expect(h.yaxis?.title?.text).toBe('θ (°)');
   });
 
+  it('stands the camera further back, in the same direction, in a narrow column', () => {
+    type Eye = { scene: { camera: { eye: { x: number; y: number; z: number } } } };
+    const wide = (surfaceLayout(data, colors) as Eye).scene.camera.eye;
+    const narrow = (surfaceLayout(data, colors, true) as Eye).scene.camera.eye;
+    const k = narrow.x / wide.x;
+    expect(k).toBeGreaterThan(1);
+    expect(narrow.y / wide.y).toBeCloseTo(k, 12);
+    expect(narrow.z / wide.z).toBeCloseTo(k, 12);
+  });
+
   it('draws the same z as a heatmap with contours in 2-D', () => {
     const [heat, contour, extreme] = heatmapTraces(data);
     expect(heat).toMatchObject({ type: 'heatmap', x: data.x, y: data.y, z: data.z, zmid: 0 });

@@ -8,7 +8,7 @@ import type { MountFigure } from '../embed/figure.ts';
 import type { State } from '../state/params.ts';
 import { createMeshMaterial } from '../shaders/mesh-material.ts';
 import { setSpecular } from '../shaders/specular-uniforms.ts';
-import { createGlView } from './gl-view.ts';
+import { createGlView, runResizableView } from './gl-view.ts';
 import { cellLighting, forEachViewport, GRID_CELLS } from './grid-cells.ts';
 import { createGridFrame } from './grid-frame.ts';
 import { beginFrame } from './renderer.ts';
@@ -49,14 +49,13 @@ export const mount: MountFigure = (root, store) => {
     resources: { geometries: [geometry], materials },
     draw: drawOurs,
     onDispose: () => {
-      resizer.disconnect();
       disposeBaseline();
       element.remove();
     },
     debug: {
       setSide(px) {
         fixedSide = px;
-        resize();
+        if (resize()) view.request();
       },
       async drawWith(kind) {
         beginFrame(view.renderer);
@@ -84,24 +83,11 @@ export const mount: MountFigure = (root, store) => {
 
   const resize = () => {
     const next = fixedSide || frame.fitSide(root);
-    if (next === side) return;
+    if (next === side) return false;
     side = next;
     view.renderer.setSize(side, side);
     frame.setSide(side);
-    view.request();
+    return true;
   };
-  const resizer = new ResizeObserver(resize);
-  resizer.observe(root);
-
-  apply(store.get());
-  resize();
-  view.draw();
-  return Promise.resolve({
-    update(s, changed) {
-      if (view.disposed || !changed.has('r')) return;
-      apply(s);
-      view.request();
-    },
-    dispose: () => view.dispose(),
-  });
+  return runResizableView(view, root, store, ['r'], apply, resize);
 };

@@ -8,7 +8,7 @@ import type { MountFigure } from '../embed/figure.ts';
 import type { State } from '../state/params.ts';
 import { createMeshMaterial } from '../shaders/mesh-material.ts';
 import { setSpecular } from '../shaders/specular-uniforms.ts';
-import { createGlView } from './gl-view.ts';
+import { createGlView, runResizableView } from './gl-view.ts';
 import {
   columnLighting,
   columnX,
@@ -48,10 +48,7 @@ export const mount: MountFigure = (root, store) => {
         });
       });
     },
-    onDispose: () => {
-      resizer.disconnect();
-      element.remove();
-    },
+    onDispose: () => element.remove(),
   });
 
   const frame = createQuadricsFrame(canvas);
@@ -65,24 +62,11 @@ export const mount: MountFigure = (root, store) => {
 
   const resize = () => {
     const next = frame.fitCell(root);
-    if (next === cell) return;
+    if (next === cell) return false;
     cell = next;
     view.renderer.setSize(COLUMNS * cell, SHAPES.length * cell);
     frame.setCell(cell);
-    view.request();
+    return true;
   };
-  const resizer = new ResizeObserver(resize);
-  resizer.observe(root);
-
-  apply(store.get());
-  resize();
-  view.draw();
-  return Promise.resolve({
-    update(s, changed) {
-      if (view.disposed || !changed.has('f')) return;
-      apply(s);
-      view.request();
-    },
-    dispose: () => view.dispose(),
-  });
+  return runResizableView(view, root, store, ['f'], apply, resize);
 };

@@ -99,7 +99,7 @@ export function axis(title: string, colors: PlotColors, extra: Layout = {}): Lay
 }
 
 /** A panel title above subplot `k` (1 or 2), left-aligned on its domain. */
-function panelTitle(k: number, text: string): Layout {
+export function panelTitle(k: number, text: string): Layout {
   const s = k === 1 ? '' : String(k);
   return {
     text,

@@ -10,7 +10,7 @@ import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { ParamName, State } from '../state/params.ts';
 import { showMessage } from '../ui/mount.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
-import { axis, COLORS, DRAG_PACING, errorMessage, plotShell } from './beyond-style.ts';
+import { axis, COLORS, DRAG_PACING, errorMessage, panelTitle, plotShell } from './beyond-style.ts';
 import {
   finiteParams,
   SWEEP,
@@ -18,7 +18,7 @@ import {
   type FiniteSurfaceParams,
   type SweepCurve,
 } from './distance-data.ts';
-import { heatmapLayout } from './figure5-spec.ts';
+import { COLORSCALE, heatmapLayout } from './figure5-spec.ts';
 import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from './surface-data.ts';
@@ -26,15 +26,6 @@ import { fmt } from './surface-data.ts';
 /** Settings that change the sweeps, and every setting that changes what the figure draws. */
 const SWEEP_PARAMS: readonly ParamName[] = ['le', 'r', 'f', 'nl'];
 const DRAW_PARAMS: readonly ParamName[] = [...SWEEP_PARAMS, 'eyeDist', 'light', 'lightDist', 'theme'];
-
-/** Figure 5's colours (figure5-spec.ts): blue where N.H is brighter, red where R.E is. */
-const COLORSCALE = [
-  [0, '#2166ac'],
-  [0.25, '#67a9cf'],
-  [0.5, '#f7f7f7'],
-  [0.75, '#ef8a62'],
-  [1, '#b2182b'],
-];
 
 /** The two sweeps; they nearly coincide (Y is symmetric in L and E), so the eye's is wide and pale under the light's. */
 const VARY = {
@@ -180,19 +171,7 @@ function surfaceFigure(
       ...base,
       uirevision: 'distance-2d',
       margin: { l: 60, r: 10, t: 30, b: 50 },
-      annotations: [
-        {
-          text: `Y with the ${sceneText(p)}`,
-          xref: 'paper',
-          yref: 'paper',
-          x: 0,
-          y: 1.02,
-          xanchor: 'left',
-          yanchor: 'bottom',
-          showarrow: false,
-          font: { size: 13 },
-        },
-      ],
+      annotations: [panelTitle(1, `Y with the ${sceneText(p)}`)],
     },
   };
 }

@@ -22,8 +22,8 @@ export interface Figure5Data {
   marker: { phiDeg: number; thetaDeg: number; y: number } | null;
 }
 
-/** Blue where N.H is brighter (Y < 0), red where R.E is brighter (Y > 0), white at Y = 0. */
-const COLORSCALE = [
+/** Blue where N.H is brighter (Y < 0), red where R.E is brighter (Y > 0), white at Y = 0 (also the finite-eye figure's). */
+export const COLORSCALE = [
   [0, '#2166ac'],
   [0.25, '#67a9cf'],
   [0.5, '#f7f7f7'],

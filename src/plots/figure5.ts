@@ -111,7 +111,8 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
   }
 
   const kindOf = (s: Readonly<State>): Kind => fixed ?? (webgl ? s.view : 'heatmap');
-  let drawn: { kind: Kind; Plotly: PlotlyStatic } | null = null;
+  let Plotly: PlotlyStatic | null = null,
+    drawnKind: Kind | null = null;
   let revision = 0;
   let surface: ErrorSurface | undefined;
   let arrays: { key: string; x: number[]; y: number[]; z: number[][] } | null = null;
@@ -156,8 +157,9 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     const d = dataFor(p);
     const computeMs = performance.now() - t0;
     const colors = plotColors(figure);
-    const Plotly = await loadPlotly();
-    if (drawn && drawn.kind !== kind) purgePlot(drawn.Plotly, gd);
+    Plotly ??= await loadPlotly();
+    // Switching views frees the other view's WebGL context at once.
+    if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, gd);
     const traces = kind === 'surface' ? surfaceTraces(d) : heatmapTraces(d);
     // A phone's column (under 480 px) gets the camera further back (surfaceLayout).
     const narrow = gd.clientWidth > 0 && gd.clientWidth < 480;
@@ -169,11 +171,11 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     const t1 = performance.now();
     await Plotly.react(gd, traces, layout, plotConfig());
     const t2 = performance.now();
-    if (drawn?.kind !== kind) {
+    if (drawnKind !== kind) {
       gd.on('plotly_hover', publish);
       gd.on('plotly_unhover', () => setHover(null));
     }
-    drawn = { kind, Plotly };
+    drawnKind = kind;
     figure.dataset.view = kind;
     await nextFrame();
     const timing = { computeMs, reactMs: t2 - t1, frameMs: performance.now() - t2 };
@@ -188,7 +190,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     (err) => {
       if (failed) return;
       failed = true;
-      if (drawn) purgePlot(drawn.Plotly, gd);
+      if (Plotly) purgePlot(Plotly, gd);
       gd.replaceChildren();
       showMessage(gd, `Figure 5 could not be drawn: ${err instanceof Error ? err.message : String(err)}`);
       runner.dispose();
@@ -225,7 +227,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       disposed = true;
       runner.dispose();
       stopHover();
-      if (drawn) purgePlot(drawn.Plotly, gd);
+      if (Plotly) purgePlot(Plotly, gd);
       figure.remove();
     },
   };

@@ -35,7 +35,6 @@ declare module 'plotly.js/lib/core' {
   export interface PlotlyStatic {
     react(gd: HTMLElement, data: Trace[], layout?: Layout, config?: Config): Promise<PlotlyGraphDiv>;
     purge(gd: HTMLElement): void;
-    restyle(gd: HTMLElement, update: Record<string, unknown>, traces?: number[]): Promise<PlotlyGraphDiv>;
     /** Adds trace modules (plotly.js/lib/<trace>) to the core. */
     register(modules: readonly unknown[]): void;
   }

@@ -52,19 +52,38 @@ function putSphere(
   ctx.putImageData(image, x, y);
 }
 
-/** A view that redraws (on the next frame, merged) when one of `used` changes, and removes `el` at the end. */
-function cpuView(el: HTMLElement, used: readonly ParamName[], draw: () => void): FigureView {
-  let frame = 0;
-  draw();
+/**
+ * A view that draws now, then again (on the next frame, merged) when one of `used` changes or, with
+ * `fitTo`, when that element's width changes (the lab, Figure 2 and Figure 3 size themselves to it, as
+ * their WebGL versions do); dispose removes `el` and stops watching.
+ */
+function cpuView(
+  el: HTMLElement,
+  used: readonly ParamName[],
+  draw: () => void,
+  fitTo?: HTMLElement,
+): FigureView {
+  let frame = 0,
+    width = fitTo?.clientWidth;
+  const redraw = () => {
+    frame = 0;
+    draw();
+    width = fitTo?.clientWidth;
+  };
+  const request = () => {
+    if (!frame) frame = requestAnimationFrame(redraw);
+  };
+  const resizer = new ResizeObserver(() => {
+    if (fitTo && fitTo.clientWidth !== width) request();
+  });
+  if (fitTo) resizer.observe(fitTo);
+  redraw();
   return {
     update(_s, changed) {
-      if (frame || !used.some((n) => changed.has(n))) return;
-      frame = requestAnimationFrame(() => {
-        frame = 0;
-        draw();
-      });
+      if (used.some((n) => changed.has(n))) request();
     },
     dispose() {
+      resizer.disconnect();
       cancelAnimationFrame(frame);
       el.remove();
     },
@@ -119,19 +138,30 @@ export const mountLabCpu: MountFigure = (root, store) => {
   element.append(heads, stage, controls.element, errorLegend());
   root.append(element);
   showMessage(element, NOTE, 'figure-note');
-  const view = cpuView(element, ['le', 'az', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist'], () => {
-    const s: Readonly<State> = store.get();
-    const cell = Math.max(96, Math.min(200, Math.floor((root.clientWidth || 600) / 3)));
-    canvas.width = 3 * cell;
-    canvas.height = cell;
-    element.style.setProperty('--lab-cell', `${cell}px`);
-    const light = sphereLighting(s);
-    panels.forEach((p, k) => {
-      (headEls[k] as HTMLElement).textContent = panelTitle(p, s);
-      putSphere(ctx, k * cell, 0, cell, light, p as CpuModel, eyeDistance(s));
-    });
+  const view = cpuView(
+    element,
+    ['le', 'az', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist'],
+    () => {
+      const s: Readonly<State> = store.get();
+      const cell = Math.max(96, Math.min(200, Math.floor((root.clientWidth || 600) / 3)));
+      canvas.width = 3 * cell;
+      canvas.height = cell;
+      element.style.setProperty('--lab-cell', `${cell}px`);
+      const light = sphereLighting(s);
+      panels.forEach((p, k) => {
+        (headEls[k] as HTMLElement).textContent = panelTitle(p, s);
+        putSphere(ctx, k * cell, 0, cell, light, p as CpuModel, eyeDistance(s));
+      });
+    },
+    root,
+  );
+  return Promise.resolve({
+    ...view,
+    dispose() {
+      controls.dispose();
+      view.dispose();
+    },
   });
-  return Promise.resolve({ ...view, dispose: () => (controls.dispose(), view.dispose()) });
 };
 
 /** Figure 2 on the CPU: the 25 spheres of grid-cells.ts, N·L cut-off on, r from the state. */
@@ -143,16 +173,21 @@ export const mountGridCpu: MountFigure = (root, store) => {
   root.append(element);
   showMessage(element, NOTE, 'figure-note');
   return Promise.resolve(
-    cpuView(element, ['r'], () => {
-      const s = store.get();
-      const side = frame.fitSide(root),
-        size = side / GRID_LE.length;
-      canvas.width = canvas.height = side;
-      frame.setSide(side);
-      frame.label(s.r);
-      for (const c of GRID_CELLS)
-        putSphere(ctx, c.col * size, c.row * size, size, cellLighting(c, s.r), c.model as CpuModel);
-    }),
+    cpuView(
+      element,
+      ['r'],
+      () => {
+        const s = store.get();
+        const side = frame.fitSide(root),
+          size = side / GRID_LE.length;
+        canvas.width = canvas.height = side;
+        frame.setSide(side);
+        frame.label(s.r);
+        for (const c of GRID_CELLS)
+          putSphere(ctx, c.col * size, c.row * size, size, cellLighting(c, s.r), c.model as CpuModel);
+      },
+      root,
+    ),
   );
 };
 
@@ -174,25 +209,30 @@ export const mountQuadricsCpu: MountFigure = async (root, store) => {
   root.append(element);
   showMessage(element, NOTE, 'figure-note');
   let rasters: { cell: number; images: NormalImage[] } | null = null;
-  return cpuView(element, ['f'], () => {
-    const s = store.get();
-    const cell = frame.fitCell(root);
-    if (rasters?.cell !== cell)
-      rasters = { cell, images: arrays.map((a) => rasteriseNormals(a.mesh, a.matrix, cell)) };
-    canvas.width = COLUMNS * cell;
-    canvas.height = SHAPES.length * cell;
-    frame.setCell(cell);
-    frame.label(s.f);
-    ctx.fillStyle = '#000';
-    ctx.fillRect(0, 0, canvas.width, canvas.height);
-    const image = ctx.createImageData(cell, cell);
-    for (let k = 0; k < MODELS.length * EXPONENTS.length; k++) {
-      const light = columnLighting(k, s.f),
-        model = MODELS[Math.floor(k / EXPONENTS.length)] as CpuModel;
-      rasters.images.forEach((img, row) => {
-        shadeNormals(image.data, img, (N) => specularColour(N, N, [0, 0, 1], light, model));
-        ctx.putImageData(image, Math.round(columnX(k) * cell), row * cell);
-      });
-    }
-  });
+  return cpuView(
+    element,
+    ['f'],
+    () => {
+      const s = store.get();
+      const cell = frame.fitCell(root);
+      if (rasters?.cell !== cell)
+        rasters = { cell, images: arrays.map((a) => rasteriseNormals(a.mesh, a.matrix, cell)) };
+      canvas.width = COLUMNS * cell;
+      canvas.height = SHAPES.length * cell;
+      frame.setCell(cell);
+      frame.label(s.f);
+      ctx.fillStyle = '#000';
+      ctx.fillRect(0, 0, canvas.width, canvas.height);
+      const image = ctx.createImageData(cell, cell);
+      for (let k = 0; k < MODELS.length * EXPONENTS.length; k++) {
+        const light = columnLighting(k, s.f),
+          model = MODELS[Math.floor(k / EXPONENTS.length)] as CpuModel;
+        rasters.images.forEach((img, row) => {
+          shadeNormals(image.data, img, (N) => specularColour(N, N, [0, 0, 1], light, model));
+          ctx.putImageData(image, Math.round(columnX(k) * cell), row * cell);
+        });
+      }
+    },
+    root,
+  );
 };

@@ -174,6 +174,14 @@ describe('without WebGL', () => {
         for (let k = 0; k < px.data.length; k += 4) brightest = Math.max(brightest, px.data[k] as number);
         expect(brightest).toBeGreaterThan(200);
       }
+      // They fit a narrower window, as the WebGL figures do.
+      const gridWidth = () =>
+        page.evaluate(
+          () => document.querySelector<HTMLCanvasElement>('[data-figure="grid"] canvas')?.width ?? 0,
+        );
+      const wide = await gridWidth();
+      await page.setViewportSize({ width: 600, height: 900 });
+      await expect.poll(gridWidth).toBeLessThan(wide);
       // A control change redraws the CPU lab: its R.E sphere is then the math module's for [L,E] = 45°.
       const le = page.locator('#controls input[type="number"]').first();
       await le.fill('45');

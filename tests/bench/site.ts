@@ -30,17 +30,21 @@ async function loadOnce(
   await page.waitForSelector('[data-figure][data-ready="true"]', { timeout: 30_000 });
   const first = Date.now() - t0;
   const firstAt = Date.now();
-  const names = await page
-    .locator('[data-figure]')
-    .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.figure));
-  const waits = new Map<string, number>();
-  for (const [k, name] of names.entries()) {
-    const fig = page.locator('[data-figure]').nth(k);
-    const at = Date.now();
-    await fig.scrollIntoViewIfNeeded();
-    await fig.locator('xpath=self::*[@data-ready="true"]').waitFor({ timeout: 30_000 });
-    waits.set(`${k + 1}. ${name ?? '?'}`, Date.now() - at);
-  }
+  // The scroll-through runs in the page, so that it times the page and not the driver's round trips:
+  // each figure is scrolled into view, then awaited until it is ready.
+  const inPage = await page.evaluate(async () => {
+    const figs = [...document.querySelectorAll<HTMLElement>('[data-figure]')];
+    const out: [string, number][] = [];
+    for (const [k, el] of figs.entries()) {
+      const at = performance.now();
+      el.scrollIntoView({ block: 'nearest' });
+      if (el.dataset.ready !== 'true')
+        await new Promise((done) => el.addEventListener('ready', done, { once: true }));
+      out.push([`${k + 1}. ${el.dataset.figure ?? '?'}`, Math.round(performance.now() - at)]);
+    }
+    return out;
+  });
+  const waits = new Map(inPage);
   const all = Date.now() - t0;
   page.off('response', onResponse);
   let jsBeforeFirst = 0;
@@ -48,16 +52,34 @@ async function loadOnce(
   return { first, all, jsBeforeFirst, waits };
 }
 
+/**
+ * Figure 5 alone (embed.html?fig=surface), for reference: ms from navigation to its ready event, and to the
+ * end of the next animation frame (the software GPU finishing the surface's first frame).
+ */
+async function surfaceAlone(page: Page, url: string): Promise<{ ready: number; frame: number }> {
+  await page.goto(url);
+  return page.evaluate(async () => {
+    const root = document.querySelector<HTMLElement>('[data-ready]') ?? document.body;
+    if (root.dataset.ready !== 'true')
+      await new Promise((done) => document.addEventListener('ready', done, { once: true, capture: true }));
+    const ready = performance.now();
+    await new Promise((done) => requestAnimationFrame(() => setTimeout(done, 0)));
+    return { ready: Math.round(ready), frame: Math.round(performance.now()) };
+  });
+}
+
 /** Runs the page-load benchmark and prints it; returns whether every budget held. */
 export async function benchSite(runs = 5): Promise<boolean> {
   return withSite(async (baseUrl, browser) => {
     const results: Awaited<ReturnType<typeof loadOnce>>[] = [];
+    const alone: { ready: number; frame: number }[] = [];
     for (let k = 0; k < runs; k++) {
       const page = await browser.context.newPage();
       await page.route('**/*', (route) =>
         route.continue({ headers: { ...route.request().headers(), 'cache-control': 'no-cache' } }),
       );
       results.push(await loadOnce(page, new URL('index.html', baseUrl).href));
+      alone.push(await surfaceAlone(page, new URL('embed.html?fig=surface', baseUrl).href));
       await page.close();
     }
     const median = (xs: number[]) => xs.sort((a, b) => a - b)[xs.length >> 1] as number;
@@ -76,6 +98,12 @@ export async function benchSite(runs = 5): Promise<boolean> {
     );
     waits.sort((a, b) => b[1] - a[1]);
     console.log(`      waits, scrolled-to → ready: ${waits.map(([n, t]) => `${n} ${t} ms`).join(', ')}`);
+    const aloneReady = median(alone.map((a) => a.ready)),
+      aloneFrame = median(alone.map((a) => a.frame));
+    console.log(
+      `      for reference, Figure 5 alone (embed.html?fig=surface): ready ${aloneReady} ms after navigation, ` +
+        `its first frame done at ${aloneFrame} ms (medians)`,
+    );
     return checks.every(([pass]) => pass);
   });
 }

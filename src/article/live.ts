@@ -5,9 +5,12 @@
 import {
   bestFactor,
   bestFactorLimit,
+  blinnSpecular,
   compareToReference,
+  coplanarExponentAt,
   cosRhoEq8,
   errorSurface,
+  leWhereStdReaches,
   lightInFrame,
   maxPixelError,
   maxPixelErrorFinite,
@@ -46,7 +49,10 @@ const peak = (s: Readonly<State>) => maxPixelError(s.le, s.r, s.f);
 /** At [L,E] = 0 every normal is coplanar with L = E, so Table 3's first column is eq. 6's extreme. */
 const coplanarPeak = (s: Readonly<State>) => maxPixelError(0, s.r, s.f);
 
-/** The normal of the tallest error bump, in the paper's frame. */
+/** A threshold that may not exist: `show(v)`, or "none in range" when it is null. */
+const orNone = (v: number | null, show: (v: number) => string) => (v === null ? 'none in range' : show(v));
+
+/** The normal where the error is largest, in the paper's frame. */
 function peakNormal(s: Readonly<State>): Vec3 {
   const m = peak(s);
   return normalFromAngles([0, 0, 0], m.phiDeg, m.thetaDeg);
@@ -65,6 +71,13 @@ const LIVE: Record<string, Live> = {
       return deg(rhoDeg(EYE, normalFromAngles([0, 0, 0], m.phiDeg, m.thetaDeg), EYE));
     },
   },
+  'coplanar-r1': { reads: [], text: () => orNone(coplanarExponentAt(1), (r) => r.toFixed(1)) },
+  'coplanar-r10': { reads: [], text: () => orNone(coplanarExponentAt(10), (r) => r.toFixed(1)) },
+  'coplanar-worst': { reads: [], text: () => fixed(Math.abs(maxPixelError(0, 1, 4).value)) },
+  // The paper's second extreme case: ρ = 90° while ν runs down to 45°, an N.H exponent of 10.
+  'extreme-45': { reads: [], text: () => fixed(255 * blinnSpecular(Math.SQRT1_2, 10), 1) },
+  'std10-r40': { reads: [], text: () => orNone(leWhereStdReaches(10, 40), deg), slow: true },
+  'std10-r180': { reads: [], text: () => orNone(leWhereStdReaches(10, 180), deg), slow: true },
   'eq8-lhs': {
     reads: ['le', 'r', 'f'],
     text: (s) => fixed(reDot(lightInFrame([0, 0, 0], s.le), peakNormal(s), EYE), 6),

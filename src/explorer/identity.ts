@@ -67,7 +67,7 @@ function build(root: HTMLElement) {
     <figcaption>Eq. 10, (L·E)² + (E·N)² + (N·L)² − 2(L·E)(E·N)(N·L) − 1 + (L×E·N)² = 0, holds for any three
       unit vectors: MᵀM is the matrix of their dot products, whose determinant is
       1 + 2(L·E)(E·N)(N·L) − (L·E)² − (E·N)² − (N·L)², and det M = L×E·N, so eq. 11, det(MᵀM) = det(M)², is
-      eq. 10 (Paeth’s proof). The sum stays at zero up to rounding, about 10⁻¹⁶, wherever the vectors go.</figcaption>`;
+      eq. 10 (Paeth’s proof). The sum stays at zero up to floating-point rounding wherever the vectors go.</figcaption>`;
   root.append(figure);
   const q = <T extends Element>(sel: string) => figure.querySelector(sel) as T;
   const body = q<HTMLTableSectionElement>('tbody');

@@ -1,4 +1,7 @@
-/** One-dimensional search shared by Table 3's maxima (maxima.ts) and the best factor (best-factor.ts). */
+/**
+ * One-dimensional searches shared by Table 3's maxima (maxima.ts), the best factor (best-factor.ts) and
+ * the levels the prose quotes (thresholds.ts).
+ */
 
 const GOLDEN = (Math.sqrt(5) - 1) / 2;
 
@@ -64,4 +67,26 @@ export function argmaxP(g: (p: number) => number, m: number, pMin = 0): number {
     minimise1D((w) => -g(Math.pow(w, inv)), Math.pow(pMin, m), 1, 64, 1e-12),
     inv,
   );
+}
+
+/**
+ * The x in [lo, hi] where g changes sign, by bisection to |Δx| ≤ tol: g(lo) and g(hi) must have opposite
+ * signs (g continuous and monotone in between, so the crossing is unique). Throws a RangeError otherwise.
+ */
+export function bisect(g: (x: number) => number, lo: number, hi: number, tol: number): number {
+  let gLo = g(lo);
+  const gHi = g(hi);
+  if (!(gLo * gHi <= 0)) throw new RangeError(`no sign change of g between ${lo} and ${hi}`);
+  let a = lo,
+    b = hi;
+  while (b - a > tol) {
+    const m = (a + b) / 2,
+      gm = g(m);
+    if (gLo * gm <= 0) b = m;
+    else {
+      a = m;
+      gLo = gm;
+    }
+  }
+  return (a + b) / 2;
 }

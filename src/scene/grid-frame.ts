@@ -42,7 +42,7 @@ export function createGridFrame(canvas: HTMLCanvasElement, store: Store): GridFr
   const paper = document.createElement('button');
   paper.type = 'button';
   paper.className = 'grid-paper-r';
-  paper.textContent = `Use the paper’s r = ${PAPER_GRID_R}`;
+  paper.textContent = `Use r = ${PAPER_GRID_R}, as the paper’s caption implies`;
   paper.addEventListener('click', () => store.set({ r: PAPER_GRID_R }));
   // Faint silhouettes over the 25 black spheres (CSS only: the canvas keeps the paper's pixel values).
   const stage = document.createElement('div');

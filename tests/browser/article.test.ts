@@ -43,6 +43,10 @@ describe('the article', () => {
     expect(await page.locator('.figure-message').allTextContents()).toEqual([]);
     expect(await page.locator('.katex').count()).toBeGreaterThan(20);
     expect(await page.content()).not.toMatch(/\\\(|\\\[/); // no raw TeX left
+    // Every live number in the prose is filled (the slow ones after a short delay) with a number.
+    await expect
+      .poll(() => page.locator('output[data-live]').allTextContents(), { timeout: 10_000 })
+      .toSatisfy((texts: string[]) => texts.length > 20 && texts.every((t) => /^-?\d+(\.\d+)?°?$/.test(t)));
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -11,7 +11,7 @@ import type { Plugin } from 'vite';
 const SECTIONS = join(import.meta.dirname, '..', 'src', 'article', 'sections');
 
 /** Replaces \( … \) (inline) and \[ … \] (display) in `html` by KaTeX's HTML and MathML. */
-export function typeset(html: string): string {
+function typeset(html: string): string {
   return html.replace(
     /\\\[([\s\S]+?)\\\]|\\\(([\s\S]+?)\\\)/g,
     (_, display: string | undefined, inline: string | undefined) =>

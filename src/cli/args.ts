@@ -40,6 +40,7 @@ const LISTS = {
 
 const F_RANGE: Range = { min: 0, max: MAX_F };
 
+/** The tables command's --help text. */
 export const HELP = `Usage: npm run -s tables -- [--json] [--rho a,b,...] [--r a,b,...] [--le a,b,...] [--f x]
        (or: npx tsx src/cli/tables.ts [options])
 

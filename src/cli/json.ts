@@ -12,7 +12,7 @@ export type JsonF = number | 'Infinity';
 export type JsonTables = Omit<Tables, 'table1'> & { table1: { rho_deg: number[]; f: JsonF[] } };
 
 /** The object printed by --json. */
-export function tablesJsonValue(t: Tables): JsonTables {
+function tablesJsonValue(t: Tables): JsonTables {
   return {
     ...t,
     table1: { rho_deg: t.table1.rho_deg, f: t.table1.f.map((f) => (f === Infinity ? 'Infinity' : f)) },

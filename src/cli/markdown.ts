@@ -6,7 +6,7 @@
 import type { Tables } from '../math/index.ts';
 
 /** Decimals printed: Table 1's f, Table 2's error, Table 3's maximum and its angles. */
-export const DECIMALS = { table1: 4, table2: 3, table3: 2, angle: 1 } as const;
+const DECIMALS = { table1: 4, table2: 3, table3: 2, angle: 1 } as const;
 
 /** `v` to `decimals` places; Infinity is "∞", and a value that rounds to zero is printed unsigned. */
 export function formatNumber(v: number, decimals: number): string {
@@ -17,7 +17,7 @@ export function formatNumber(v: number, decimals: number): string {
 }
 
 /** An axis value as given (5, 89.9, 0.25): the inputs are the user's, so they are not rounded. */
-export function formatAxis(v: number): string {
+function formatAxis(v: number): string {
   return String(v);
 }
 

@@ -16,7 +16,7 @@ export interface RunResult {
 }
 
 /** The math module's axes for the options: --rho feeds Tables 1 and 2, --r Tables 2 and 3. */
-export function axesOf(o: CliOptions): TableAxes {
+function axesOf(o: CliOptions): TableAxes {
   const axes: TableAxes = {};
   if (o.rho) axes.table1Rho = axes.table2Rho = o.rho;
   if (o.r) axes.table2R = axes.table3R = o.r;
@@ -26,7 +26,7 @@ export function axesOf(o: CliOptions): TableAxes {
 }
 
 /** The first value that no pixel error can be (non-finite or beyond ±255), described in one line. */
-export function badValue(t: Tables): string | undefined {
+function badValue(t: Tables): string | undefined {
   const bad = (v: number) => !Number.isFinite(v) || Math.abs(v) > 255 + 1e-9;
   for (const [i, row] of t.table2.error.entries()) {
     const j = row.findIndex(bad);

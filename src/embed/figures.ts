@@ -11,7 +11,8 @@ const orCpu =
   ) =>
   (): Promise<MountFigure> => (hasWebGL2() ? gl() : import('../scene/cpu-figures.ts').then((m) => m[cpu]));
 
-export const FIGURE_LOADERS: Partial<Record<FigureName, () => Promise<MountFigure>>> = {
+/** Each figure's loader: its module's mount, imported on first use. */
+export const FIGURE_LOADERS: Record<FigureName, () => Promise<MountFigure>> = {
   lab: orCpu(() => import('../scene/lab.ts').then((m) => m.mount), 'mountLabCpu'),
   sphere: orCpu(() => import('../scene/sphere.ts').then((m) => m.mount), 'mountSphereCpu'),
   grid: orCpu(() => import('../scene/grid.ts').then((m) => m.mount), 'mountGridCpu'),

@@ -6,6 +6,7 @@
 import { eq10, eq11, vec3, type ReadonlyVec3, type Vec3 } from '../math/index.ts';
 
 export type VectorName = 'L' | 'E' | 'N';
+/** The three vectors of eq. 10, in the order of its terms. */
 export const VECTOR_NAMES: readonly VectorName[] = ['L', 'E', 'N'];
 export type Vectors = Record<VectorName, Vec3>;
 
@@ -105,8 +106,8 @@ export function rotate(v: ReadonlyVec3, axis: ReadonlyVec3, deg: number): Vec3 {
 }
 
 /** Degrees per arrow-key press, and with Shift held. */
-export const KEY_STEP = 5;
-export const FINE_STEP = 1;
+const KEY_STEP = 5;
+const FINE_STEP = 1;
 
 /**
  * An arrow key's rotation of a vector as seen on screen: Left/Right about the screen's vertical axis,

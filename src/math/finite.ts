@@ -174,7 +174,7 @@ export function errorSurfaceFinite(options: FiniteSurfaceOptions, out?: ErrorSur
   return { phiDeg, thetaDeg, z };
 }
 
-/** The coarse grid's spacing in degrees: a quarter of the narrower lobe's width 1/√(max(f, 4)·r). */
+/** The coarse grid's spacing in degrees (at most 2°): a quarter of the narrower lobe's width 1/√(1 + max(n, 4r)). */
 function gridStepDeg(s: Scene): number {
   const width = 1 / Math.sqrt(1 + Math.max(s.n, 4 * s.r));
   return Math.min(2, (0.25 * width) / DEG);
@@ -221,11 +221,11 @@ const STARTS = 4;
  * (φ, θ) with θ ≤ 90° (Y is even in cos θ). A 2-D search: a coarse grid over φ ∈ [0°, 180°],
  * θ ∈ [0°, 90°] a quarter of the highlight's width apart (at most 2°), then compass-search refinement from
  * the best few local extremes of each sign. With both at infinity this is maxPixelError (the 1-D
- * reduction of maxima.ts, which holds only there). Throws a RangeError for bad options.
+ * reduction of maxima.ts, which holds only there), cut-off included. Throws a RangeError for bad options.
  */
 export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   const s = sceneOf(options);
-  if (s.eyeInf && s.lightInf && !s.cutoff) return maxPixelError(options.leDeg, s.r, options.f ?? 4);
+  if (s.eyeInf && s.lightInf) return maxPixelError(options.leDeg, s.r, options.f ?? 4, s.cutoff);
   if (s.r === 0) return { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
   const step = gridStepDeg(s);
   const nP = Math.min(4096, Math.ceil(180 / step)) + 1,

@@ -5,18 +5,19 @@
  */
 import { DEG } from './angles.ts';
 import { cross, dot, triple, type ReadonlyVec3, type Vec3 } from './vec3.ts';
-import { exponent, inRange } from './validate.ts';
+import { exponent, finite, inRange } from './validate.ts';
 import { nhDot } from './vectors.ts';
 
 const scratch: Vec3 = [0, 0, 0];
 
 /** Eq. 1: ρ = 2ν for coplanar L, N, E (0° ≤ ρ < 180°): the ρ, in degrees, that a given ν implies. */
 export function coplanarRhoDeg(nuDeg: number): number {
-  return 2 * nuDeg;
+  return 2 * finite('nu', nuDeg);
 }
 
 /** Eq. 3: R·E = 2(N·H)(N·H) − 1, exact when L, N, E are coplanar. */
 export function coplanarReFromNh(nh: number): number {
+  finite('nh', nh);
   return 2 * nh * nh - 1;
 }
 
@@ -40,6 +41,9 @@ export function requiredF(rhoDeg: number): number {
 
 /** Eq. 7: cos ρ = cos 2ν + 2 sin²β cos²θ, with β = [L, E]/2 and θ the paper's angle from +y (degrees). */
 export function cosRhoEq7(nuDeg: number, betaDeg: number, thetaDeg: number): number {
+  finite('nu', nuDeg);
+  finite('beta', betaDeg);
+  finite('theta', thetaDeg);
   const sb = Math.sin(betaDeg * DEG),
     ct = Math.cos(thetaDeg * DEG);
   return Math.cos(2 * nuDeg * DEG) + 2 * sb * sb * ct * ct;
@@ -61,6 +65,8 @@ export function cosRhoEq8(L: ReadonlyVec3, E: ReadonlyVec3, N: ReadonlyVec3): nu
 
 /** Eq. 9: R·E = 2(N·H)(N·H) − 1 + 2(L×H·N)², given N·H and the triple product L×H·N. */
 export function reEq9(nh: number, lhn: number): number {
+  finite('nh', nh);
+  finite('lhn', lhn);
   return 2 * nh * nh - 1 + 2 * lhn * lhn;
 }
 

@@ -4,6 +4,7 @@
  * Angles are in degrees at this boundary.
  */
 export * as vec3 from './vec3.ts';
+export { DEG, acosDeg } from './angles.ts';
 export type { Vec3, ReadonlyVec3 } from './vec3.ts';
 export { unit } from './validate.ts';
 export {
@@ -49,6 +50,7 @@ export {
   type SurfaceOptions,
 } from './errors.ts';
 export { maxPixelError, type MaxError } from './maxima.ts';
+export { coplanarExponentAt, leWhereStdReaches } from './thresholds.ts';
 export { PAPER_AXES, table1, table2, table3, computeTables, type TableAxes, type Tables } from './tables.ts';
 export {
   gaussLegendre,

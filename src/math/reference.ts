@@ -80,7 +80,8 @@ export function cookTorranceG(nh: number, ne: number, nl: number, eh: number): n
 /**
  * Cook–Torrance's specular BRDF D F G / (4 (N·L)(N·E)) with Beckmann D (unit vectors L, N, E), F = 1
  * unless f0 is given (Schlick), G as cookTorranceG unless `geometry` is false. 0 where N·L ≤ 0 or
- * N·E ≤ 0 (outside the BRDF's domain). Throws a RangeError for a bad α or f0, or L = −E.
+ * N·E ≤ 0 (outside the BRDF's domain, which includes L = −E, where N·L = −N·E). Throws a RangeError for a
+ * bad α or f0.
  */
 export function cookTorrance(
   L: ReadonlyVec3,

@@ -7,7 +7,7 @@ import { bestFactorCurves } from './best-factor-data.ts';
 import { distanceSweep, finiteSurface } from './distance-data.ts';
 
 /** Every job: its name and the function computing it. */
-export const JOBS = {
+const JOBS = {
   bestFactorCurves,
   distanceSweep,
   finiteSurface,

@@ -3,6 +3,7 @@
  * the hover's N, ρ and ν per sample, one normal's values for the linked hover, and the extreme's label.
  */
 import {
+  acosDeg,
   EYE,
   errorSurface,
   halfVectorInFrame,
@@ -38,11 +39,6 @@ export function surfaceArrays(s: ErrorSurface): { x: number[]; y: number[]; z: n
   const z: number[][] = [];
   for (let j = 0; j < s.thetaDeg.length; j++) z.push(Array.from(s.z.subarray(j * nPhi, (j + 1) * nPhi)));
   return { x: Array.from(s.phiDeg), y: Array.from(s.thetaDeg), z };
-}
-
-/** acos in degrees with its argument clamped to [−1, 1]. */
-function acosDeg(x: number): number {
-  return (Math.acos(Math.min(1, Math.max(-1, x))) * 180) / Math.PI;
 }
 
 /** One normal of the paper's frame: N(φ, θ), ρ = [R, E] and ν = [N, H] for [L,E] = le (Figure 4). */

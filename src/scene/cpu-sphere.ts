@@ -21,9 +21,10 @@ import { sphereHit } from './sphere-hit.ts';
 /** The models the CPU draws: the paper's R.E, N.H (n = f·r) and their signed error. */
 export type CpuModel = 're' | 'nh' | 'error';
 
-const L: Vec3 = [0, 0, 0];
+const L: Vec3 = [0, 0, 0],
+  LE: Vec3 = [0, 0, 0];
 
-/** specularColour of chunks/specular-colour.glsl.ts (MODELs 0–2), as sRGB bytes: 255 × the term, or Y's colour (eq. 6). */
+/** specularColour of chunks/specular-colour.glsl.ts (MODELs 0–2), as sRGB bytes: 255 × the term, or the colour of Figure 5's Y = 255((R·E)^r − (N·H)^{fr}). */
 export function specularColour(
   P: ReadonlyVec3,
   N: ReadonlyVec3,
@@ -34,7 +35,8 @@ export function specularColour(
   if (s.pointLight) vec3.normalize(L, vec3.sub(L, s.light, P));
   else vec3.set(L, s.light[0], s.light[1], s.light[2]);
   const nl = vec3.dot(N, L);
-  const nh = s.constantHalf ? vec3.dot(N, s.half) : nhDot(L, N, E);
+  // As the GLSL nhDot, 0 where H is undefined (L = −E) rather than the math module's RangeError.
+  const nh = s.constantHalf ? vec3.dot(N, s.half) : vec3.length(vec3.add(LE, L, E)) > 0 ? nhDot(L, N, E) : 0;
   if (model === 'error') return divergingColour(pixelError(reDot(L, N, E), nh, s.r, s.f, nl, s.cutoff));
   const v =
     255 *

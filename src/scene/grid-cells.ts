@@ -6,7 +6,9 @@ import { halfVectorInFrame } from '../math/index.ts';
 import type { Model, SpecularSettings } from '../shaders/specular-uniforms.ts';
 import { lightDirection } from './lighting.ts';
 
+/** Figure 2's columns: the angles [L,E] between light and eye, in degrees. */
 export const GRID_LE = [0, 45, 90, 135, 160] as const;
+/** Figure 2's rows: R.E on top, then N.H with f = 1, 2, 4, 6. */
 export const GRID_ROWS: readonly { model: Model; f: number }[] = [
   { model: 're', f: 4 },
   { model: 'nh', f: 1 },

@@ -3,8 +3,8 @@
  * their difference, all computed by the math module from the light and eye at that point of the sphere;
  * for the physically based lobes (lobes.ts), N·L and each displayed model's BRDF and pixel instead.
  */
-import { DEG } from '../math/angles.ts';
 import {
+  acosDeg,
   blinnSpecular,
   nhDot,
   phongSpecular,
@@ -43,7 +43,7 @@ export interface PixelValues {
 }
 
 /** The point at `hit` lit as the shaders light it (point or directional light, H constant or not). */
-export function litPoint(hit: SphereHit, s: SpecularSettings): LitPoint {
+function litPoint(hit: SphereHit, s: SpecularSettings): LitPoint {
   const N = hit.P,
     E = hit.E;
   const L = s.pointLight ? vec3.normalize([0, 0, 0], vec3.sub([0, 0, 0], s.light, N)) : vec3.clone(s.light);
@@ -70,7 +70,7 @@ export function pixelValues(hit: SphereHit, s: SpecularSettings): PixelValues {
     phiDeg: frame.phiDeg,
     thetaDeg: frame.thetaDeg,
     rhoDeg: rhoDeg(p.L, p.N, p.E),
-    nuDeg: Math.acos(Math.min(1, Math.max(-1, p.nh))) / DEG,
+    nuDeg: acosDeg(p.nh),
     re: p.re,
     nh: p.nh,
     rePixel: 255 * phongSpecular(p.re, s.r, p.nl, s.cutoff),

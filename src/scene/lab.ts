@@ -8,8 +8,7 @@
  * three.js sphere, a recompilation, not a per-frame change.
  */
 import { Camera, Mesh, Scene } from 'three';
-import { DEG } from '../math/angles.ts';
-import { fromPaperFrame, normalFromAngles, vec3 } from '../math/index.ts';
+import { acosDeg, DEG, fromPaperFrame, normalFromAngles, vec3 } from '../math/index.ts';
 import type { MountFigure } from '../embed/figure.ts';
 import { PARAMS, type ParamName, type State } from '../state/params.ts';
 import { createSphereMaterial, createViewportTriangle } from '../shaders/sphere-material.ts';
@@ -223,7 +222,7 @@ export const mount: MountFigure = (root, store) => {
   /** Puts the light where the highlight peaks at `hit`: L = M, the eye reflected about N. */
   const moveLight = ({ P: N, E }: SphereHit) => {
     const L = vec3.scaleAndAdd([0, 0, 0], vec3.scale([0, 0, 0], E, -1), N, 2 * vec3.dot(N, E));
-    const le = stepped('le', Math.acos(Math.min(1, Math.max(-1, L[2]))) / DEG);
+    const le = stepped('le', acosDeg(L[2]));
     const az = Math.hypot(L[0], L[1]) > 1e-9 ? stepped('az', Math.atan2(L[1], -L[0]) / DEG) : store.get().az;
     store.set({ le, az });
   };

@@ -3,8 +3,8 @@
  * Is Not Coplanar", E = [0, 0, 1], L = [−sin le, 0, cos le]) turned by the light's azimuth `az` about the
  * eye axis, so that a drag can put the light anywhere. az = 0 is the paper's frame itself.
  */
-import { DEG } from '../math/angles.ts';
 import {
+  DEG,
   fromPaperFrame,
   halfVectorInFrame,
   lightInFrame,

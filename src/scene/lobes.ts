@@ -81,7 +81,7 @@ export interface PanelReading {
 }
 
 /** Reference.ts: the BRDF a physically based panel draws at point p, with n = f·r. */
-export function panelBrdf(panel: PhysicalPanel, p: LitPoint, r: number, f: number): number {
+function panelBrdf(panel: PhysicalPanel, p: LitPoint, r: number, f: number): number {
   const n = f * r;
   switch (panel) {
     case 'phongNorm':

@@ -8,8 +8,11 @@ import { fromPaperFrame, halfVectorInFrame, type Vec3 } from '../math/index.ts';
 import type { SpecularSettings } from '../shaders/specular-uniforms.ts';
 import { azimuthBasis, lightDirection } from './lighting.ts';
 
+/** Figure 3's R.E exponents, one per column (N.H uses four times each). */
 export const EXPONENTS = [4, 8, 16, 32] as const;
+/** Figure 3's two images: R.E on the left, N.H on the right. */
 export const MODELS = ['re', 'nh'] as const;
+/** Figure 3's three shapes. */
 export const SHAPES = ['bottle cap', 'cylinder', 'sphere'] as const;
 /** The light: [L,E] and its azimuth about the eye axis (from the upper left). The paper does not give its own. */
 const LIGHT_LE = 50;

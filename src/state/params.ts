@@ -32,6 +32,7 @@ export interface ChoiceParam<T extends string = string> {
 
 export type Param = NumberParam | BooleanParam | ChoiceParam;
 
+/** Every figure `fig=` can name, in the article's order. */
 export const FIGURES = [
   'lab',
   'sphere',

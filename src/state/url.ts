@@ -28,10 +28,11 @@ function parseValue(name: string, p: Param, raw: string): { value: unknown; note
       const v = /^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(text) ? Number(text) : NaN;
       if (!Number.isFinite(v))
         return { value: p.default, note: `${name}="${shown(raw)}" is not a number: using ${p.default}` };
-      let c = Math.min(p.max, Math.max(p.min, v));
-      if ('integer' in p && p.integer) c = Math.round(c);
+      const c = Math.min(p.max, Math.max(p.min, v));
       if (c !== v)
         return { value: c, note: `${name}=${shown(raw)} is outside ${p.min}–${p.max}${p.unit}: using ${c}` };
+      if ('integer' in p && p.integer && !Number.isInteger(v))
+        return { value: Math.round(v), note: `${name}=${shown(raw)} is not a whole number: using ${Math.round(v)}` };
       return { value: v };
     }
     case 'boolean':

@@ -42,18 +42,15 @@ export async function mountFigure(
   let view: FigureView | null = null;
   describe(el, name, store);
   try {
-    if (!load) showMessage(el, `The figure "${name}" is not available yet.`);
-    else {
-      const mount = await load();
-      const before = store.get();
-      view = await mount(el, store);
-      const v = view;
-      store.subscribe((s, changed) => v.update(s, changed));
-      // Settings changed while the figure was being drawn (a slow first draw) reach it now.
-      const now = store.get();
-      const missed = new Set((Object.keys(now) as ParamName[]).filter((k) => now[k] !== before[k]));
-      if (missed.size > 0) v.update(now, missed);
-    }
+    const mount = await load();
+    const before = store.get();
+    view = await mount(el, store);
+    const v = view;
+    store.subscribe((s, changed) => v.update(s, changed));
+    // Settings changed while the figure was being drawn (a slow first draw) reach it now.
+    const now = store.get();
+    const missed = new Set((Object.keys(now) as ParamName[]).filter((k) => now[k] !== before[k]));
+    if (missed.size > 0) v.update(now, missed);
   } catch (err) {
     showMessage(el, `This figure could not be drawn: ${err instanceof Error ? err.message : String(err)}`);
   }

@@ -100,6 +100,15 @@ describe('coplanar L, N, E (eqs. 1–3)', () => {
   });
 });
 
+describe('scalar inputs of the identities', () => {
+  it('a NaN or infinite argument throws a RangeError that names it', () => {
+    expect(() => coplanarRhoDeg(Number.NaN)).toThrow(/nu must be a finite number/);
+    expect(() => coplanarReFromNh(Number.POSITIVE_INFINITY)).toThrow(/nh must be a finite number/);
+    expect(() => cosRhoEq7(10, Number.NaN, 90)).toThrow(/beta must be a finite number/);
+    expect(() => reEq9(0.5, Number.NaN)).toThrow(/lhn must be a finite number/);
+  });
+});
+
 describe('requiredF (eq. 5, Table 1)', () => {
   it('satisfies its definition cos ρ = cos^f(ρ/2) on (0°, 89.9°]', () => {
     fc.assert(

@@ -125,4 +125,13 @@ describe('pixelError', () => {
     expect(pixelError(1, 1, 10, 4)).toBe(0);
     expect(pixelError(0.5, 0.3, 0, 4)).toBe(0);
   });
+
+  it('rejects a non-finite dot product and a negative or non-finite exponent, naming the argument', () => {
+    expect(() => pixelError(Number.NaN, 0.9, 10, 4)).toThrow(/re must be a finite number/);
+    expect(() => pixelError(0.9, Number.NaN, 10, 4)).toThrow(/nh must be a finite number/);
+    expect(() => pixelError(0.9, 0.9, 10, -4)).toThrow(/f must be/);
+    expect(() => phongSpecular(0.5, -3)).toThrow(/r must be/);
+    expect(() => blinnSpecular(0.5, Number.POSITIVE_INFINITY)).toThrow(/n must be/);
+    expect(() => phongSpecular(0.5, 2, Number.NaN, true)).toThrow(/nl must be/);
+  });
 });

@@ -24,7 +24,9 @@ describe('parseParams', () => {
   });
 
   it('rounds integer parameters', () => {
-    expect(parseParams('size=300.4').state.size).toBe(300);
+    const { state, notes } = parseParams('size=300.4');
+    expect(state.size).toBe(300);
+    expect(notes).toEqual(['size=300.4 is not a whole number: using 300']);
   });
 
   it('replaces garbled values by defaults, with notes that name them', () => {

@@ -29,7 +29,13 @@ export function coplanarExponentAt(level: number, f = 4, rMin = 1, rMax = 1000):
  * 120°"): the [L,E] at which the standard deviation of Figure 5's surface (a grid × grid sampling of φ, θ,
  * as errorSurface) reaches `level`; it grows with [L,E]. Null when it stays on one side over 0°–180°.
  */
-export function leWhereStdReaches(level: number, r: number, f = 4, cutoff = false, grid = 181): number | null {
+export function leWhereStdReaches(
+  level: number,
+  r: number,
+  f = 4,
+  cutoff = false,
+  grid = 181,
+): number | null {
   finite('level', level);
   exponent('r', r);
   exponent('f', f);

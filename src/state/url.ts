@@ -32,7 +32,10 @@ function parseValue(name: string, p: Param, raw: string): { value: unknown; note
       if (c !== v)
         return { value: c, note: `${name}=${shown(raw)} is outside ${p.min}–${p.max}${p.unit}: using ${c}` };
       if ('integer' in p && p.integer && !Number.isInteger(v))
-        return { value: Math.round(v), note: `${name}=${shown(raw)} is not a whole number: using ${Math.round(v)}` };
+        return {
+          value: Math.round(v),
+          note: `${name}=${shown(raw)} is not a whole number: using ${Math.round(v)}`,
+        };
       return { value: v };
     }
     case 'boolean':

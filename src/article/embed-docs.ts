@@ -2,7 +2,7 @@
  * The embedding guide: for each figure, an iframe snippet and the URL parameters it takes, with their
  * defaults and ranges read from the parameter table (so the guide cannot drift from what the URL accepts).
  */
-import { FIGURE_PARAMS, FIGURE_TITLES } from '../embed/catalog.ts';
+import { FIGURE_FRAMES, FIGURE_PARAMS, FIGURE_TITLES } from '../embed/catalog.ts';
 import { FIGURES, PARAMS, type Param, type ParamName } from '../state/params.ts';
 
 /** A parameter's accepted values, as the URL parser enforces them. */
@@ -24,7 +24,8 @@ export function renderEmbedDocs(host: HTMLElement): void {
   const items = FIGURES.map((fig) => {
     const names: ParamName[] = [...FIGURE_PARAMS[fig], 'theme'];
     const query = new URLSearchParams({ fig });
-    const snippet = `<iframe src="${base}?${query.toString()}" title="${fig} figure" width="640" height="480" style="border:0" loading="lazy"></iframe>`;
+    const { width, height } = FIGURE_FRAMES[fig];
+    const snippet = `<iframe src="${base}?${query.toString()}" title="${fig} figure" width="${width}" height="${height}" style="border:0" loading="lazy"></iframe>`;
     const section = document.createElement('details');
     const summary = document.createElement('summary');
     const tag = document.createElement('code');

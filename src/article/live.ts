@@ -24,6 +24,7 @@ import {
 } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
+import { errorMessage } from '../ui/mount.ts';
 
 /** A live number: the parameters it reads, how to compute its text, and whether that is slow (> 10 ms). */
 interface Live {
@@ -150,7 +151,7 @@ export function bindLiveNumbers(root: ParentNode, store: Store): () => void {
       el.textContent = live.text(s);
     } catch (err) {
       el.textContent = '—';
-      el.title = err instanceof Error ? err.message : String(err);
+      el.title = errorMessage(err);
     }
   };
   let timer: ReturnType<typeof setTimeout> | undefined;

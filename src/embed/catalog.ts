@@ -42,3 +42,26 @@ export const FIGURE_TITLES: Record<FigureName, string> = {
   identity:
     'The identity explorer: three unit vectors L, E, N on a sphere and the terms of eqs. 10 and 11, which sum to zero',
 };
+
+/**
+ * Per figure: a frame it fills without scrolling (CSS px), for the embedding guide's snippets. A smaller
+ * frame still shows everything: the figure scrolls inside it (embed.css). A browser test holds each
+ * figure to its size.
+ */
+export const FIGURE_FRAMES: Record<FigureName, { width: number; height: number }> = {
+  lab: { width: 640, height: 600 },
+  sphere: { width: 300, height: 300 },
+  grid: { width: 640, height: 540 },
+  quadrics: { width: 640, height: 260 },
+  surface: { width: 640, height: 480 },
+  heatmap: { width: 640, height: 480 },
+  table1: { width: 640, height: 840 },
+  table2: { width: 640, height: 760 },
+  table3: { width: 640, height: 960 },
+  fcurve: { width: 640, height: 400 },
+  table2curve: { width: 640, height: 400 },
+  bestf: { width: 640, height: 640 },
+  distance: { width: 640, height: 800 },
+  reference: { width: 640, height: 680 },
+  identity: { width: 640, height: 420 },
+};

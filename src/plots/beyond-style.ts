@@ -7,7 +7,7 @@
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView } from '../embed/figure.ts';
 import type { ParamName } from '../state/params.ts';
-import { showMessage } from '../ui/mount.ts';
+import { errorMessage, showMessage } from '../ui/mount.ts';
 import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import './plots.css';
@@ -123,13 +123,10 @@ export function twoPanelLayout(colors: PlotColors, titles: [string, string], axe
     font: { color: colors.text, size: 12 },
     hovermode: 'closest',
     grid: { rows: 2, columns: 1, pattern: 'independent', roworder: 'top to bottom', ygap: 0.3 },
-    legend: { orientation: 'h', x: 0, y: -0.1, yanchor: 'top', font: { size: 11 } },
+    // At the foot of the whole plot, not a fraction of it below the lower panel, so that in a short frame
+    // it never runs into the lower x-axis title.
+    legend: { orientation: 'h', x: 0, y: 0, yref: 'container', yanchor: 'bottom', font: { size: 11 } },
     annotations: [panelTitle(1, titles[0]), panelTitle(2, titles[1])],
     ...axes,
   };
-}
-
-/** An error's message for a figure's visible text. */
-export function errorMessage(err: unknown): string {
-  return err instanceof Error ? err.message : String(err);
 }

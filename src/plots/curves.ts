@@ -10,7 +10,7 @@ import type { Store } from '../state/store.ts';
 import { fCurve, table2Curves } from './curve-data.ts';
 import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotConfig, plotColors, type PlotColors } from './plotly.ts';
-import { showMessage } from '../ui/mount.ts';
+import { errorMessage, showMessage } from '../ui/mount.ts';
 import './plots.css';
 
 /** The shared 2-D layout of the small plots. */
@@ -139,7 +139,7 @@ async function mountCurve(
     },
     (err) => {
       Plotly.purge(gd);
-      showMessage(gd, `This plot could not be drawn: ${err instanceof Error ? err.message : String(err)}`);
+      showMessage(gd, `This plot could not be drawn: ${errorMessage(err)}`);
       runner.dispose();
     },
   );

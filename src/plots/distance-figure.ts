@@ -8,9 +8,9 @@
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { ParamName, State } from '../state/params.ts';
-import { showMessage } from '../ui/mount.ts';
+import { errorMessage, showMessage } from '../ui/mount.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
-import { axis, COLORS, DRAG_PACING, errorMessage, panelTitle, plotShell } from './beyond-style.ts';
+import { axis, COLORS, DRAG_PACING, panelTitle, plotShell } from './beyond-style.ts';
 import {
   finiteParams,
   SWEEP,

@@ -12,7 +12,7 @@ import type { ErrorSurface } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { getHover, onHover, setHover, type HoverNormal } from '../ui/hover.ts';
-import { showMessage } from '../ui/mount.ts';
+import { errorMessage, showMessage } from '../ui/mount.ts';
 import {
   extremeLabel,
   heatmapLayout,
@@ -192,7 +192,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       failed = true;
       if (Plotly) purgePlot(Plotly, gd);
       gd.replaceChildren();
-      showMessage(gd, `Figure 5 could not be drawn: ${err instanceof Error ? err.message : String(err)}`);
+      showMessage(gd, `Figure 5 could not be drawn: ${errorMessage(err)}`);
       runner.dispose();
     },
     PACING,

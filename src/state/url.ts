@@ -25,8 +25,9 @@ function parseValue(name: string, p: Param, raw: string): { value: unknown; note
   switch (p.kind) {
     case 'number': {
       const text = raw.trim();
+      // A well-formed literal too large for a double (1e999) reads as ±Infinity and is clamped below.
       const v = /^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(text) ? Number(text) : NaN;
-      if (!Number.isFinite(v))
+      if (Number.isNaN(v))
         return { value: p.default, note: `${name}="${shown(raw)}" is not a number: using ${p.default}` };
       const c = Math.min(p.max, Math.max(p.min, v));
       if (c !== v)

@@ -24,6 +24,11 @@ export function showMessage(el: HTMLElement, text: string, className = 'figure-m
   return p;
 }
 
+/** An error's message, for a figure's visible note. */
+export function errorMessage(err: unknown): string {
+  return err instanceof Error ? err.message : String(err);
+}
+
 /** Gives `el` the figure role and a text alternative (aria-label) that follows the state. */
 function describe(el: HTMLElement, name: FigureName, store: Store): void {
   el.setAttribute('role', 'figure');
@@ -46,13 +51,22 @@ export async function mountFigure(
     const before = store.get();
     view = await mount(el, store);
     const v = view;
-    store.subscribe((s, changed) => v.update(s, changed));
+    // A figure that fails to redraw says so in its place; the other views and the URL still follow.
+    let failure: HTMLElement | null = null;
+    store.subscribe((s, changed) => {
+      try {
+        v.update(s, changed);
+      } catch (err) {
+        failure?.remove();
+        failure = showMessage(el, `This figure could not be redrawn: ${errorMessage(err)}`);
+      }
+    });
     // Settings changed while the figure was being drawn (a slow first draw) reach it now.
     const now = store.get();
     const missed = new Set((Object.keys(now) as ParamName[]).filter((k) => now[k] !== before[k]));
     if (missed.size > 0) v.update(now, missed);
   } catch (err) {
-    showMessage(el, `This figure could not be drawn: ${err instanceof Error ? err.message : String(err)}`);
+    showMessage(el, `This figure could not be drawn: ${errorMessage(err)}`);
   }
   markReady(el);
   return view;

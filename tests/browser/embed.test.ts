@@ -3,6 +3,8 @@
  * nothing but the figure's parameters (clamped or defaulted, with a visible note), never the page.
  */
 import { describe, expect, inject, it } from 'vitest';
+import { FIGURE_FRAMES } from '../../src/embed/catalog.ts';
+import { FIGURES } from '../../src/state/params.ts';
 import { collectErrors, openFigure, useBrowser } from './browser.ts';
 
 const browser = useBrowser();
@@ -59,10 +61,11 @@ describe('embed.html', () => {
       expect(report.note).toMatch(/le=".*" is not a number/);
       expect(report.note).toMatch(/r="NaN" is not a number/);
       expect(report.note).toMatch(/size=.* is outside/);
+      expect(report.note).toMatch(/f=1e999 is outside 0–16: using 16/);
       expect(report.note).toMatch(/unknown parameter "__proto__\[polluted\]"/);
       if (fig !== 'table3')
         expect(report.label).toMatch(
-          /\[L,E\] 90°, r \(R\.E exponent\) 10, f \(n = f·r\) 4, N·L ≤ 0 cut-off off/,
+          /\[L,E\] 90°, r \(R\.E exponent\) 10, f \(n = f·r\) 16, N·L ≤ 0 cut-off off/,
         );
       expect(dialogs).toBe(0);
       expect(errors).toEqual([]);
@@ -101,6 +104,46 @@ describe('fig=identity in a docs author’s frame', () => {
         expect(b?.left).toBeGreaterThanOrEqual(-0.5);
         expect(b?.bottom).toBeLessThanOrEqual(h + 0.5);
         expect(b?.right).toBeLessThanOrEqual(w + 0.5);
+      }
+      expect(errors).toEqual([]);
+      await page.close();
+    },
+  );
+});
+
+describe('every figure in a docs author’s frame', () => {
+  /** How the figure's body fits the frame: overflow in px, and whether it is scrollable by keyboard. */
+  const fit = (page: import('playwright-core').Page) =>
+    page.evaluate(() => {
+      const body = document.querySelector<HTMLElement>('.figure-body') as HTMLElement;
+      const doc = document.documentElement;
+      return {
+        over: Math.max(body.scrollHeight - body.clientHeight, body.scrollWidth - body.clientWidth),
+        docOver: doc.scrollHeight - doc.clientHeight,
+        overflowY: getComputedStyle(body).overflowY,
+        tabIndex: body.tabIndex,
+      };
+    });
+
+  it.each(FIGURES)(
+    'fig=%s fills the frame of its snippet without scrolling, and in a small one scrolls rather than hide',
+    async (fig) => {
+      const page = await browser().context.newPage();
+      const errors = collectErrors(page);
+      await page.setViewportSize(FIGURE_FRAMES[fig]);
+      await openFigure(page, inject('baseUrl'), `fig=${fig}`);
+      await page.waitForTimeout(200);
+      const big = await fit(page);
+      expect(big.over, 'overflow in the snippet’s frame').toBeLessThanOrEqual(1);
+      expect(big.docOver).toBeLessThanOrEqual(0);
+      // A small frame: figures that scale still fit; the others scroll, and the keyboard can scroll them.
+      await page.setViewportSize({ width: 360, height: 320 });
+      await page.waitForTimeout(500);
+      const small = await fit(page);
+      expect(small.docOver).toBeLessThanOrEqual(0);
+      if (small.over > 1) {
+        expect(small.overflowY).toBe('auto');
+        expect(small.tabIndex).toBe(0);
       }
       expect(errors).toEqual([]);
       await page.close();

@@ -29,6 +29,13 @@ describe('parseParams', () => {
     expect(notes).toEqual(['size=300.4 is not a whole number: using 300']);
   });
 
+  it('clamps a literal too large for a double (it reads as ±Infinity) like any out-of-range number', () => {
+    const { state, notes } = parseParams('le=1e309&r=-1e999');
+    expect(state.le).toBe(PARAMS.le.max);
+    expect(state.r).toBe(PARAMS.r.min);
+    expect(notes).toEqual([`le=1e309 is outside 0–180°: using 180`, `r=-1e999 is outside 0–1000: using 0`]);
+  });
+
   it('replaces garbled values by defaults, with notes that name them', () => {
     const { state, notes } = parseParams('le=NaN&r=1e&f=Infinity&nl=yes&model=<script>&r=2');
     expect(state.le).toBe(PARAMS.le.default);

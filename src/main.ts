@@ -8,7 +8,7 @@ import './styles.css';
 import { renderEmbedDocs } from './article/embed-docs.ts';
 import { bindLiveNumbers } from './article/live.ts';
 import { bindScrubs } from './article/scrub.ts';
-import type { ParamName } from './state/params.ts';
+import { defaultState, type ParamName } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
@@ -20,7 +20,7 @@ const CONTROL_PARAMS: ParamName[] = ['le', 'r', 'f', 'nl', 'eye', 'eyeDist', 'li
 /** What the page's URL holds: the shared settings and those of its figures' own controls. */
 const PAGE_PARAMS: ParamName[] = [...CONTROL_PARAMS, 'az', 'lobe', 'view'];
 
-const { state, notes } = parseParams(location.search);
+const { state, notes } = parseParams(location.search, defaultState(), PAGE_PARAMS);
 const store = createStore(state);
 const showTheme = (theme: string) => void (document.documentElement.dataset.theme = theme);
 showTheme(state.theme);

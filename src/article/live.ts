@@ -24,6 +24,7 @@ import {
 } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
+import { fmt } from '../ui/format.ts';
 import { errorMessage } from '../ui/mount.ts';
 
 /** A live number: the parameters it reads, how to compute its text, and whether that is slow (> 10 ms). */
@@ -37,12 +38,8 @@ interface Live {
  * nor a dragged slider waits for them. */
 const SLOW_DELAY_MS = 200;
 
-/** v with `digits` decimals, without a minus sign on a value that rounds to zero. */
-function fixed(v: number, digits = 2): string {
-  const t = v.toFixed(digits);
-  return /^-0\.?0*$/.test(t) ? t.slice(1) : t;
-}
-const deg = (v: number) => `${v.toFixed(1)}°`;
+const fixed = (v: number, digits = 2) => fmt(v, digits);
+const deg = (v: number) => `${fmt(v, 1)}°`;
 
 /** Table 3's entry for the state: the extreme of Figure 5's error and where it lies. */
 const peak = (s: Readonly<State>) => maxPixelError(s.le, s.r, s.f);
@@ -72,8 +69,8 @@ const LIVE: Record<string, Live> = {
       return deg(rhoDeg(EYE, normalFromAngles([0, 0, 0], m.phiDeg, m.thetaDeg), EYE));
     },
   },
-  'coplanar-r1': { reads: [], text: () => orNone(coplanarExponentAt(1), (r) => r.toFixed(1)) },
-  'coplanar-r10': { reads: [], text: () => orNone(coplanarExponentAt(10), (r) => r.toFixed(1)) },
+  'coplanar-r1': { reads: [], text: () => orNone(coplanarExponentAt(1), (r) => fmt(r, 1)) },
+  'coplanar-r10': { reads: [], text: () => orNone(coplanarExponentAt(10), (r) => fmt(r, 1)) },
   'coplanar-worst': { reads: [], text: () => fixed(Math.abs(maxPixelError(0, 1, 4).value)) },
   // The paper's second extreme case: ρ = 90° while ν runs down to 45°, an N.H exponent of 10.
   'extreme-45': { reads: [], text: () => fixed(255 * blinnSpecular(Math.SQRT1_2, 10), 1) },

@@ -5,7 +5,7 @@
  * figure's own (not in the URL); it starts from the paper's frame. SVG, drawn on demand: no WebGL needed.
  */
 import type { FigureView, MountFigure } from '../embed/figure.ts';
-import { fmt } from '../plots/surface-data.ts';
+import { fmt } from '../ui/format.ts';
 import {
   arrowRotation,
   fromView,

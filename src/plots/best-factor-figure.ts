@@ -18,7 +18,7 @@ import {
 import { createCompute } from './beyond-compute.ts';
 import { axis, COLORS, plotShell, runPlotFigure, twoPanelLayout } from './beyond-style.ts';
 import { plotColors, type PlotColors } from './plotly.ts';
-import { fmt } from './surface-data.ts';
+import { fmt } from '../ui/format.ts';
 
 const RELEVANT: readonly ParamName[] = ['le', 'r', 'theme'];
 const LIMIT = limitCurve();

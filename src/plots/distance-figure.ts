@@ -18,10 +18,10 @@ import {
   type FiniteSurfaceParams,
   type SweepCurve,
 } from './distance-data.ts';
-import { COLORSCALE, heatmapLayout } from './figure5-spec.ts';
+import { COLORSCALE, extremeLabel, heatmapLayout } from './figure5-spec.ts';
 import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
-import { fmt } from './surface-data.ts';
+import { fmt } from '../ui/format.ts';
 
 /** Settings that change the sweeps, and every setting that changes what the figure draws. */
 const SWEEP_PARAMS: readonly ParamName[] = ['le', 'r', 'f', 'nl'];
@@ -138,7 +138,7 @@ function surfaceFigure(
   colors: PlotColors,
 ): { traces: Trace[]; layout: Layout } {
   const e = sf.extreme;
-  const label = `max |Y| = ${fmt(e.value, 2)} at φ = ${fmt(e.phiDeg, 1)}°, θ = ${fmt(e.thetaDeg, 1)}°`;
+  const label = extremeLabel(e);
   const base = heatmapLayout(colors);
   return {
     traces: [

@@ -6,7 +6,8 @@
 import type { Layout, Trace } from 'plotly.js/lib/core';
 import type { MaxError } from '../math/index.ts';
 import type { PlotColors } from './plotly.ts';
-import { fmt, type SurfaceParams } from './surface-data.ts';
+import { fmt } from '../ui/format.ts';
+import type { SurfaceParams } from './surface-data.ts';
 
 /** What one drawing of Figure 5 shows. */
 export interface Figure5Data {
@@ -38,11 +39,20 @@ const HOVER =
   'Y = %{z:.3f} pixel levels<extra></extra>';
 
 const COLORBAR = { title: { text: 'Y (pixel levels)', side: 'right' }, thickness: 14, len: 0.8 };
+/** In a phone's column the colour bar lies under the plot, leaving the 3-D box the whole width. */
+const COLORBAR_NARROW = {
+  title: { text: 'Y (pixel levels)', side: 'top' },
+  orientation: 'h',
+  thickness: 10,
+  len: 0.9,
+  y: -0.02,
+  yanchor: 'top',
+};
 
-/** The extreme's label: its value and where it lies. */
+/** The extreme's label: its value (signed) and where it lies; also the finite-eye figure's. */
 export function extremeLabel(e: Figure5Data['extreme']): string {
   const at = `φ = ${fmt(e.phiDeg, 1)}°, θ = ${fmt(e.thetaDeg, 1)}°`;
-  return `max |Y| = ${fmt(e.value, 2)} at ${at}`;
+  return `largest |Y|: Y = ${fmt(e.value, 2)} at ${at}`;
 }
 
 /** The angle axes' common settings: 0°–180° in 30° steps. */
@@ -56,8 +66,11 @@ function angleAxis(title: string, colors: PlotColors): Layout {
   };
 }
 
-/** Figure 5 in 3-D: the surface of Y, with the hover of φ, θ, N, ρ, ν and Y and contour lines every 10°. */
-export function surfaceTraces(d: Figure5Data): Trace[] {
+/**
+ * Figure 5 in 3-D: the surface of Y, with the hover of φ, θ, N, ρ, ν and Y and contour lines every 10°;
+ * in a `narrow` column (a phone) the colour bar goes under the plot.
+ */
+export function surfaceTraces(d: Figure5Data, narrow = false): Trace[] {
   return [
     {
       type: 'surface',
@@ -69,7 +82,7 @@ export function surfaceTraces(d: Figure5Data): Trace[] {
       hovertemplate: HOVER,
       colorscale: COLORSCALE,
       cmid: 0,
-      colorbar: COLORBAR,
+      colorbar: narrow ? COLORBAR_NARROW : COLORBAR,
       contours: {
         x: { show: true, start: 0, end: 180, size: 10, color: 'rgba(0,0,0,0.25)', highlight: false },
         y: { show: true, start: 0, end: 180, size: 10, color: 'rgba(0,0,0,0.25)', highlight: false },
@@ -126,10 +139,10 @@ export function surfaceMarks(d: Figure5Data, colors: PlotColors): Layout[] {
  * box fits across.
  */
 export function surfaceLayout(d: Figure5Data, colors: PlotColors, narrow = false): Layout {
-  const back = narrow ? 1.2 : 1;
+  const back = narrow ? 1.3 : 1;
   return {
     uirevision: 'figure5',
-    margin: { l: 0, r: 0, t: 10, b: 0 },
+    margin: { l: 0, r: 0, t: 10, b: narrow ? 60 : 0 },
     paper_bgcolor: 'rgba(0,0,0,0)',
     font: { color: colors.text },
     scene: {

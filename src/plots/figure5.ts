@@ -12,6 +12,7 @@ import type { ErrorSurface } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { getHover, onHover, setHover, type HoverNormal } from '../ui/hover.ts';
+import { fmt } from '../ui/format.ts';
 import { errorMessage, showMessage } from '../ui/mount.ts';
 import {
   extremeLabel,
@@ -27,7 +28,6 @@ import { loadPlotly, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import {
   computeSurface,
   errorAt,
-  fmt,
   hoverCustomdata,
   normalInfo,
   onSurface,
@@ -160,9 +160,9 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     Plotly ??= await loadPlotly();
     // Switching views frees the other view's WebGL context at once.
     if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, gd);
-    const traces = kind === 'surface' ? surfaceTraces(d) : heatmapTraces(d);
-    // A phone's column (under 480 px) gets the camera further back (surfaceLayout).
+    // A phone's column (under 480 px): the colour bar below, the camera further back (figure5-spec.ts).
     const narrow = gd.clientWidth > 0 && gd.clientWidth < 480;
+    const traces = kind === 'surface' ? surfaceTraces(d, narrow) : heatmapTraces(d);
     const layout = kind === 'surface' ? surfaceLayout(d, colors, narrow) : heatmapLayout(colors);
     gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
     // The text first, so that Plotly sizes the plot to the space the text leaves (embedded figures).

@@ -11,7 +11,7 @@ import type { ParamName, State } from '../state/params.ts';
 import { axis, COLORS, plotShell, runPlotFigure, twoPanelLayout } from './beyond-style.ts';
 import { plotColors, type PlotColors } from './plotly.ts';
 import { comparison, lobeProfile, type LobeProfile } from './reference-data.ts';
-import { fmt } from './surface-data.ts';
+import { fmt } from '../ui/format.ts';
 
 const RELEVANT: readonly ParamName[] = ['le', 'r', 'f', 'theme'];
 

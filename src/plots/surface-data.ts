@@ -109,9 +109,3 @@ export function onSurface(phiDeg: number, thetaDeg: number): { phiDeg: number; t
   const ok = (a: number) => Number.isFinite(a) && a >= 0 && a <= 180;
   return ok(phiDeg) && ok(thetaDeg) ? { phiDeg, thetaDeg } : null;
 }
-
-/** A signed number for labels: fixed decimals, never "−0". */
-export function fmt(v: number, digits: number): string {
-  const s = v.toFixed(digits);
-  return Number(s) === 0 ? (0).toFixed(digits) : s.replace('-', '−');
-}

@@ -15,6 +15,7 @@ import {
   vec3,
   type Vec3,
 } from '../math/index.ts';
+import { fmt } from '../ui/format.ts';
 import type { SpecularSettings } from '../shaders/specular-uniforms.ts';
 import {
   isPhysical,
@@ -98,20 +99,20 @@ export function labValues(hit: SphereHit, s: SpecularSettings, lobe: Lobe, expos
 export type ReadoutRow = readonly [string, (v: LabValues) => string];
 
 /** A signed number with its sign. */
-const signed = (v: number, digits: number) => (v > 0 ? '+' : '') + v.toFixed(digits);
+const signed = (v: number, digits: number) => (Number(v.toFixed(digits)) > 0 ? '+' : '') + fmt(v, digits);
 
 const GEOMETRY_ROWS: readonly ReadoutRow[] = [
-  ['N (paper frame)', (v) => `[${v.normal.map((c) => c.toFixed(3)).join(', ')}]`],
-  ['φ, θ', (v) => `${v.phiDeg.toFixed(1)}°, ${v.thetaDeg.toFixed(1)}°`],
-  ['ρ = [R, E]', (v) => `${v.rhoDeg.toFixed(2)}°`],
-  ['ν = [N, H]', (v) => `${v.nuDeg.toFixed(2)}°`],
-  ['R·E', (v) => v.re.toFixed(4)],
-  ['N·H', (v) => v.nh.toFixed(4)],
+  ['N (paper frame)', (v) => `[${v.normal.map((c) => fmt(c, 3)).join(', ')}]`],
+  ['φ, θ', (v) => `${fmt(v.phiDeg, 1)}°, ${fmt(v.thetaDeg, 1)}°`],
+  ['ρ = [R, E]', (v) => `${fmt(v.rhoDeg, 2)}°`],
+  ['ν = [N, H]', (v) => `${fmt(v.nuDeg, 2)}°`],
+  ['R·E', (v) => fmt(v.re, 4)],
+  ['N·H', (v) => fmt(v.nh, 4)],
 ];
 
 const PAPER_ROWS: readonly ReadoutRow[] = [
-  ['R.E pixel', (v) => v.rePixel.toFixed(2)],
-  ['N.H pixel', (v) => v.nhPixel.toFixed(2)],
+  ['R.E pixel', (v) => fmt(v.rePixel, 2)],
+  ['N.H pixel', (v) => fmt(v.nhPixel, 2)],
   ['difference', (v) => signed(v.error, 2)],
 ];
 
@@ -122,9 +123,9 @@ export function readoutRows(lobe: Lobe): readonly ReadoutRow[] {
     const reading = (v: LabValues) => v.readings[panel] ?? { brdf: 0, pixel: 0 };
     if (panel === 'threeMinusExact')
       return [PANEL_NAMES[panel], (v) => `${signed(reading(v).pixel, 2)} levels`];
-    return [PANEL_NAMES[panel], (v) => `${reading(v).brdf.toFixed(4)} sr⁻¹ → ${reading(v).pixel.toFixed(2)}`];
+    return [PANEL_NAMES[panel], (v) => `${fmt(reading(v).brdf, 4)} sr⁻¹ → ${fmt(reading(v).pixel, 2)}`];
   });
-  return [...GEOMETRY_ROWS, ['N·L', (v) => v.nl.toFixed(4)], ...panels];
+  return [...GEOMETRY_ROWS, ['N·L', (v) => fmt(v.nl, 4)], ...panels];
 }
 
 /** The readout element for `rows` and the function that shows a pixel's values in it (null: nothing). */

@@ -55,8 +55,15 @@ function parseValue(name: string, p: Param, raw: string): { value: unknown; note
   }
 }
 
-/** Parses a query string (`?le=90&r=10`) into a validated state and the notes for what was corrected. */
-export function parseParams(search: string, base: State = defaultState()): ParsedParams {
+/**
+ * Parses a query string (`?le=90&r=10`) into a validated state and the notes for what was corrected;
+ * a known parameter outside `reads` (the page's own, e.g. fig in the article) is ignored with a note.
+ */
+export function parseParams(
+  search: string,
+  base: State = defaultState(),
+  reads: readonly ParamName[] = Object.keys(PARAMS) as ParamName[],
+): ParsedParams {
   const state = { ...base };
   const notes: string[] = [];
   const seen = new Set<string>();
@@ -71,6 +78,10 @@ export function parseParams(search: string, base: State = defaultState()): Parse
     }
     seen.add(key);
     const name = key as ParamName;
+    if (!reads.includes(name)) {
+      notes.push(`${name} does not apply to this page: ignored`);
+      continue;
+    }
     const { value, note } = parseValue(name, PARAMS[name], raw);
     (state as Record<ParamName, unknown>)[name] = value;
     if (note) notes.push(note);

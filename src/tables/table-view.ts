@@ -6,7 +6,7 @@
 import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { Store } from '../state/store.ts';
 import { createControls } from '../ui/controls.ts';
-import { fmt } from '../plots/surface-data.ts';
+import { fmt } from '../ui/format.ts';
 import { copyText, downloadText } from './export.ts';
 import {
   table1Comparison,
@@ -102,6 +102,10 @@ function mountTable(
   toolbar.append(copy, download, status);
   const holder = document.createElement('div');
   holder.className = 'table-holder';
+  // It scrolls sideways on a narrow screen: a labelled region the keyboard can reach and scroll.
+  holder.tabIndex = 0;
+  holder.setAttribute('role', 'region');
+  holder.setAttribute('aria-label', 'The table (scrolls sideways when wider than the screen)');
   const note = document.createElement('p');
   note.className = 'table-note';
   const fallback = document.createElement('textarea');

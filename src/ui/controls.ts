@@ -35,6 +35,8 @@ function control(name: ParamName, store: Store): { row: HTMLElement; show: (s: R
           store.set({ [name]: Math.min(p.max, Math.max(p.min, v)) });
       });
     }
+    // Leaving the box shows the value in use: a clamped number, or the last good one after garbage.
+    box.addEventListener('blur', () => void (box.value = String(store.get()[name])));
     const unit = document.createElement('span');
     unit.className = 'unit';
     unit.textContent = p.unit;

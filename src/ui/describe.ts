@@ -4,6 +4,7 @@
  * the math module), so a screen reader hears the numbers too.
  */
 import { maxPixelError } from '../math/index.ts';
+import { fmt } from './format.ts';
 import { FIGURE_PARAMS, FIGURE_TITLES } from '../embed/catalog.ts';
 import { PARAMS, type FigureName, type State } from '../state/params.ts';
 
@@ -21,7 +22,7 @@ export function describeFigure(name: FigureName, s: Readonly<State>): string {
     // A figure that does not read f (bestf) compares with the paper's f = 4; one that reads the N·L
     // cut-off counts only the normals it leaves.
     const m = maxPixelError(s.le, s.r, reads.includes('f') ? s.f : 4, reads.includes('nl') && s.nl);
-    text += ` Largest error over all normals: ${m.value.toFixed(2)} pixel levels at φ = ${m.phiDeg.toFixed(1)}°, θ = ${m.thetaDeg.toFixed(1)}°.`;
+    text += ` Largest error over all normals: ${fmt(m.value, 2)} pixel levels at φ = ${fmt(m.phiDeg, 1)}°, θ = ${fmt(m.thetaDeg, 1)}°.`;
   }
   return text;
 }

@@ -34,10 +34,20 @@ async function settle(page: Page): Promise<void> {
 }
 
 describe('the article', () => {
-  it('loads with no console errors and every figure becomes ready', async () => {
+  it('loads with no console errors and every figure becomes ready, without the text jumping', async () => {
     const page = await browser().context.newPage();
     const errors = collectErrors(page);
+    await page.addInitScript(() => {
+      const w = window as unknown as { shift: number };
+      w.shift = 0;
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries() as unknown as { value: number; hadRecentInput: boolean }[])
+          if (!e.hadRecentInput) w.shift += e.value;
+      }).observe({ type: 'layout-shift', buffered: true });
+    });
     await openArticle(page);
+    // Cumulative layout shift over the load and the scroll-through: placeholders keep the figures' room.
+    expect(await page.evaluate(() => (window as unknown as { shift: number }).shift)).toBeLessThan(0.25);
     expect(await page.locator('[data-figure]').count()).toBeGreaterThanOrEqual(9);
     expect(await page.locator('[data-figure]:not([data-ready="true"])').count()).toBe(0);
     expect(await page.locator('.figure-message').allTextContents()).toEqual([]);
@@ -46,7 +56,7 @@ describe('the article', () => {
     // Every live number in the prose is filled (the slow ones after a short delay) with a number.
     await expect
       .poll(() => page.locator('output[data-live]').allTextContents(), { timeout: 10_000 })
-      .toSatisfy((texts: string[]) => texts.length > 20 && texts.every((t) => /^-?\d+(\.\d+)?°?$/.test(t)));
+      .toSatisfy((texts: string[]) => texts.length > 20 && texts.every((t) => /^−?\d+(\.\d+)?°?$/.test(t)));
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -65,6 +75,15 @@ describe('the article', () => {
     expect(await live.textContent()).not.toBe(liveBefore);
     await page.waitForTimeout(1000);
     expect((await pixels(page, 'surface')).equals(before)).toBe(false);
+    // A value out of range, or garbage, typed in a box: leaving the box shows the value in use.
+    await box.fill('400');
+    await box.blur();
+    expect(await box.inputValue()).toBe('180');
+    await box.focus();
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('abc');
+    await box.blur();
+    expect(await box.inputValue()).toBe('180');
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -118,6 +137,24 @@ describe('the article', () => {
       client: document.documentElement.clientWidth,
     }));
     expect(scroll).toBeLessThanOrEqual(client);
+    // The embedding guide's parameter tables, opened, still fit.
+    await page.evaluate(() =>
+      document.querySelectorAll<HTMLDetailsElement>('#embed-docs details').forEach((d) => (d.open = true)),
+    );
+    expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(client);
+    // A numbered equation wider than the phone scrolls with its number after it, not under it.
+    const overlaps = await page.evaluate(() =>
+      [...document.querySelectorAll('.katex-display')].flatMap((d) => {
+        const tag = d.querySelector('.katex-tag');
+        const bases = d.querySelectorAll('.katex-html > .katex-base');
+        const last = bases[bases.length - 1];
+        if (!tag || !last) return [];
+        return tag.getBoundingClientRect().left < last.getBoundingClientRect().right - 1
+          ? [d.textContent]
+          : [];
+      }),
+    );
+    expect(overlaps).toEqual([]);
     await page.close();
   });
 });
@@ -137,7 +174,7 @@ describe('the article without WebGL', () => {
     }
     expect(await page.locator('main h2').count()).toBeGreaterThanOrEqual(9);
     expect(await page.locator('output[data-live="max-error"]').first().textContent()).toMatch(
-      /^-?\d+\.\d\d$/,
+      /^−?\d+\.\d\d$/,
     );
     expect(errors).toEqual([]);
     await page.close();

@@ -99,7 +99,7 @@ describe('fig=surface', () => {
       return ['xaxis', 'yaxis', 'zaxis'].map((a) => gd.layout.scene[a]?.title.text);
     });
     expect(titles).toEqual(['φ (°)', 'θ (°)', 'Y (pixel levels)']);
-    expect(await page.textContent('.figure5 figcaption')).toContain('max |Y| = 63.75');
+    expect(await page.textContent('.figure5 figcaption')).toContain('largest |Y|: Y = 63.75');
     expect(errors).toEqual([]);
     await page.close();
   });

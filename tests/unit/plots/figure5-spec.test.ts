@@ -57,7 +57,7 @@ describe('surfaceTraces', () => {
   });
 
   it('labels the extreme with its value and place', () => {
-    expect(extremeLabel(data.extreme)).toBe('max |Y| = 63.75 at φ = 45.0°, θ = 75.0°');
+    expect(extremeLabel(data.extreme)).toBe('largest |Y|: Y = 63.75 at φ = 45.0°, θ = 75.0°');
   });
 });
 
@@ -84,6 +84,12 @@ describe('layouts', () => {
     expect(k).toBeGreaterThan(1);
     expect(narrow.y / wide.y).toBeCloseTo(k, 12);
     expect(narrow.z / wide.z).toBeCloseTo(k, 12);
+  });
+
+  it('puts the colour bar under the plot in a narrow column, at its side otherwise', () => {
+    type Bar = { colorbar: { orientation?: string } };
+    expect((surfaceTraces(data, true)[0] as Bar).colorbar.orientation).toBe('h');
+    expect((surfaceTraces(data)[0] as Bar).colorbar.orientation).toBeUndefined();
   });
 
   it('draws the same z as a heatmap with contours in 2-D', () => {

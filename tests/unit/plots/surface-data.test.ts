@@ -1,3 +1,4 @@
+import { fmt } from '../../../src/ui/format.ts';
 import { describe, expect, it } from 'vitest';
 import {
   errorSurface,
@@ -11,7 +12,6 @@ import {
 import {
   computeSurface,
   errorAt,
-  fmt,
   GRID,
   hoverCustomdata,
   normalInfo,

@@ -47,6 +47,13 @@ describe('parseParams', () => {
     expect(notes.join('\n')).toMatch(/r given twice/);
   });
 
+  it('ignores, with a note, a known parameter the page does not read', () => {
+    const { state, notes } = parseParams('fig=grid&le=120', defaultState(), ['le', 'r']);
+    expect(state.fig).toBe(PARAMS.fig.default);
+    expect(state.le).toBe(120);
+    expect(notes).toEqual(['fig does not apply to this page: ignored']);
+  });
+
   it('ignores unknown and prototype-polluting keys, touching nothing else', () => {
     const { state, notes } = parseParams('__proto__=1&constructor=2&toString=3&hasOwnProperty=4');
     expect(state).toEqual(defaultState());

@@ -13,6 +13,7 @@ const root = document.getElementById('figure');
 if (root) {
   const { state, notes } = parseParams(location.search);
   document.documentElement.dataset.theme = state.theme;
+  root.dataset.fig = state.fig;
   const body = document.createElement('div');
   body.className = 'figure-body';
   root.append(body);

@@ -290,9 +290,11 @@ describe('the lab’s lobes', () => {
           out[dt.textContent ?? ''] = dt.nextElementSibling?.textContent ?? '';
         return out;
       });
-      expect(Number(shown['N·L']), lobe).toBeCloseTo(nl, 2);
+      // The readout writes a true minus sign (ui/format.ts).
+      const num = (t: string) => Number(t.replace('−', '-'));
+      expect(num(shown['N·L'] ?? ''), lobe).toBeCloseTo(nl, 2);
       for (const [label, values] of Object.entries(rows)) {
-        const got = (shown[label] ?? '').match(/[-+]?\d+\.\d+/g)?.map(Number) ?? [];
+        const got = (shown[label] ?? '').match(/[-+−]?\d+\.\d+/g)?.map(num) ?? [];
         expect(got.length, `${lobe}: ${label} = ${shown[label]}`).toBe(values.length);
         // The pointer lands within a fraction of a pixel of the peak, where the lobes are flat and N·L
         // changes by about 0.5 per unit of viewport: 1 % covers it.

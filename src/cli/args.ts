@@ -38,7 +38,7 @@ const LISTS = {
   '--le': { key: 'le', range: { min: 0, max: 180 } },
 } as const satisfies Record<string, { key: 'rho' | 'r' | 'le'; range: Range }>;
 
-const F_RANGE: Range = { min: 0, max: MAX_F };
+const F_ARG_RANGE: Range = { min: 0, max: MAX_F };
 
 /** The tables command's --help text. */
 export const HELP = `Usage: npm run -s tables -- [--json] [--rho a,b,...] [--r a,b,...] [--le a,b,...] [--f x]
@@ -132,7 +132,7 @@ export function parseArgs(argv: readonly string[]): ParseResult {
       k++;
     }
     if (flag === '--f') {
-      const f = parseNumber(flag, value, F_RANGE);
+      const f = parseNumber(flag, value, F_ARG_RANGE);
       if (typeof f === 'string') return { ok: false, error: f };
       options.f = f;
     } else {

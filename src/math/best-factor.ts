@@ -33,8 +33,14 @@
  * Also `maxPixelError90`: Table 3's [L,E] = 90° column in closed form (see its comment).
  */
 import { acosDeg, DEG } from './angles.ts';
-import { hemisphereRule, integrateHemisphere, negligibleBelow, type HemisphereRule } from './hemisphere.ts';
-import { maxPixelError, type MaxError } from './maxima.ts';
+import {
+  hemisphereRule,
+  integrateHemisphere,
+  lobeWidth,
+  negligibleBelow,
+  type HemisphereRule,
+} from './hemisphere.ts';
+import { maxPixelError, yCoplanar, type MaxError } from './maxima.ts';
 import { argmaxP, minimise1D } from './minimise.ts';
 import { clampedPow } from './models.ts';
 import { exponent, inRange } from './validate.ts';
@@ -52,7 +58,7 @@ export interface BestFactor {
 
 /** The hemisphere rule for Y at [L,E] = leDeg, graded about H on the narrower lobe's scale for f ≤ fMax. */
 function ruleFor(leDeg: number, r: number, fMax: number): HemisphereRule {
-  return hemisphereRule(90 - leDeg / 2, 1 / Math.sqrt(1 + Math.max(fMax, 4) * r), 16, true);
+  return hemisphereRule(90 - leDeg / 2, lobeWidth(fMax * r, r), 16, true);
 }
 
 /** √(∫ Y² dΩ / 2π) with a given rule (inputs already checked). Y is even in N_y: the half rule serves. */
@@ -192,7 +198,7 @@ export function maxPixelError90(r: number, f = 4): MaxError {
     pUp = Math.pow(t, 1 / (2 * r));
   }
   const n = f * r;
-  const lower = (p: number) => 255 * (clampedPow(2 * p * p - 1, r) - clampedPow(p, n));
+  const lower = (p: number) => yCoplanar(p, r, n);
   const pLo = argmaxP((p) => -lower(p), Math.max(n, r, 1));
   const lo = lower(pLo);
   if (up >= -lo) return { value: up, phiDeg: 45, thetaDeg: acosDeg(Math.sqrt(1 - pUp * pUp)) };

@@ -20,6 +20,7 @@
  * undefined and N·H is taken as 0. With both at infinity, [L,E] = 180° uses H's limit [−1, 0, 0].
  */
 import { DEG } from './angles.ts';
+import { lobeWidth } from './hemisphere.ts';
 import { surfaceGrid, type ErrorSurface } from './errors.ts';
 import type { MaxError } from './maxima.ts';
 import { maxPixelError } from './maxima.ts';
@@ -176,7 +177,7 @@ export function errorSurfaceFinite(options: FiniteSurfaceOptions, out?: ErrorSur
 
 /** The coarse grid's spacing in degrees (at most 2°): a quarter of the narrower lobe's width 1/√(1 + max(n, 4r)). */
 function gridStepDeg(s: Scene): number {
-  const width = 1 / Math.sqrt(1 + Math.max(s.n, 4 * s.r));
+  const width = lobeWidth(s.n, s.r);
   return Math.min(2, (0.25 * width) / DEG);
 }
 

@@ -173,6 +173,15 @@ export function integrateHemisphere(
   return total;
 }
 
+/**
+ * The highlight's angular scale in radians for an R.E exponent r and an N.H exponent n: both lobes fall
+ * like exp(−2rν²) and exp(−nν²/2) near H, so 1/√(1 + max(n, 4r)) is the narrower one's width (eq. 5's
+ * Taylor argument). The hemisphere rules and the finite-eye grid are graded on it.
+ */
+export function lobeWidth(n: number, r: number): number {
+  return 1 / Math.sqrt(1 + Math.max(n, 4 * r));
+}
+
 /** The x below which max(x, 0)^e < 1e-30, so an integrand may skip the term; −Infinity for e = 0 (x^0 = 1). */
 export function negligibleBelow(e: number): number {
   return e > 0 ? Math.pow(1e-30, 1 / e) : -Infinity;

@@ -21,6 +21,11 @@ import { argmaxP } from './minimise.ts';
 import { clampedPow } from './models.ts';
 import { exponent, inRange } from './validate.ts';
 
+/** Y⁻(p) = 255((2p² − 1)^r − p^n): Y for the coplanar normal with N·H = p (the negated eq. 6, n = fr). */
+export function yCoplanar(p: number, r: number, n: number): number {
+  return 255 * (clampedPow(2 * p * p - 1, r) - clampedPow(p, n));
+}
+
 /** The extreme of Y with the largest magnitude (signed) and where it lies in the paper's frame. */
 export interface MaxError {
   value: number;
@@ -47,7 +52,7 @@ export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): 
   if (r === 0 || (cutoff && leDeg === 180)) return { value: 0, phiDeg: phiH, thetaDeg: 90 };
   const m = Math.max(n, r, 1);
   const upper = (p: number) => 255 * (clampedPow(2 * cb2 * p * p - cosLe, r) - clampedPow(p, n));
-  const lower = (p: number) => 255 * (clampedPow(2 * p * p - 1, r) - clampedPow(p, n));
+  const lower = (p: number) => yCoplanar(p, r, n);
   // With the cut-off, the meridian's search starts just inside N·L > 0 (a drawn normal, not the zeroed
   // pole), and the plane's at p = sin β.
   const pUp = argmaxP(upper, m, cutoff ? 1e-9 : 0),

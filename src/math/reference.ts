@@ -11,7 +11,7 @@
  * Blinn exponent ↔ roughness: n = 2/α² − 2 (Walter et al. 2007, eq. 34 side note), which matches the peak
  * D(1) = 1/(πα²) of Beckmann with the peak (n + 2)/(2π) of the normalised Blinn–Phong distribution.
  *
- * Normalisations, each verified by quadrature in tests/unit/math6/reference.test.ts:
+ * Normalisations, each verified by quadrature in tests/unit/beyond-math/reference.test.ts:
  *  - normalizedPhong, (r + 2)/(2π)·max(R·E, 0)^r: the "modified Phong" BRDF (Lewis 1994; Lafortune and
  *    Willems 1994). Its albedo ∫ f (N·L) dω_L is exactly 1 for E = N and below 1 for oblique E (the lobe
  *    is tilted, cut by the horizon, and weighted by N·L < 1). (r + 1)/(2π) would instead normalise the
@@ -30,7 +30,7 @@
  *    below 1 (the implicit G = (N·L)(N·E) darkens it).
  */
 import { DEG } from './angles.ts';
-import { hemisphereRule, negligibleBelow, type HemisphereRule } from './hemisphere.ts';
+import { hemisphereRule, lobeWidth, negligibleBelow, type HemisphereRule } from './hemisphere.ts';
 import { clampedPow } from './models.ts';
 import { dot, type ReadonlyVec3 } from './vec3.ts';
 import { exponent, finite, inRange } from './validate.ts';
@@ -258,7 +258,7 @@ export function compareToReference(options: ReferenceOptions): ReferenceComparis
   const n = o.f * o.r;
   if (!(n > 0)) throw new RangeError(`f·r must be above 0 for a lobe, got ${n}`);
   const alpha = alphaFromBlinnExponent(n);
-  const rule = hemisphereRule(90 - o.leDeg / 2, 1 / Math.sqrt(1 + Math.max(n, 4 * o.r)), 16, true);
+  const rule = hemisphereRule(90 - o.leDeg / 2, lobeWidth(n, o.r), 16, true);
   const s = accumulate(rule, o, alpha);
   const dist = (sq: number, max: number): LobeDistance => ({
     rms: Math.sqrt(sq / (2 * Math.PI)),

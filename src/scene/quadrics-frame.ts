@@ -21,8 +21,8 @@ const MAX_WIDTH = 1000;
 /** The canvas is 2·4 + ½ cells wide and 3 tall. */
 export const COLUMNS = 2 * EXPONENTS.length + 0.5;
 
-/** The light's H in view space (E = +z). */
-export function halfVector(): Vec3 {
+/** Figure 3's half vector H in view space (E = +z), for its light. */
+export function figure3Half(): Vec3 {
   return fromPaperFrame([0, 0, 0], azimuthBasis(LIGHT_AZ), halfVectorInFrame([0, 0, 0], LIGHT_LE));
 }
 
@@ -32,7 +32,7 @@ export function columnLighting(k: number, f: number): SpecularSettings {
   return {
     light: lightDirection(LIGHT_LE, LIGHT_AZ),
     pointLight: false,
-    half: halfVector(),
+    half: figure3Half(),
     constantHalf: true,
     r,
     f,

@@ -5,11 +5,11 @@
 import { CylinderGeometry, Mesh, SphereGeometry, Vector3, type BufferGeometry } from 'three';
 import { vec3, type Vec3 } from '../math/index.ts';
 import { createBottleCap } from './bottle-cap.ts';
-import { halfVector } from './quadrics-frame.ts';
+import { figure3Half } from './quadrics-frame.ts';
 
 /** The cylinder's axis: across H, so that some normals meet H (a full-length highlight line), tilted 25° out of the picture so its top shows. */
 function cylinderAxis(): Vec3 {
-  const H = halfVector();
+  const H = figure3Half();
   const across = vec3.normalize([0, 0, 0], vec3.cross([0, 0, 0], H, [0, 0, 1]));
   const out = vec3.normalize([0, 0, 0], vec3.cross([0, 0, 0], across, H));
   const t = (25 * Math.PI) / 180;

@@ -2,16 +2,9 @@
  * Independent references for the issue-6 math tests: first-principles vectors (explicit R and H, not the
  * module's shortcuts) and a brute-force midpoint integrator over the paper's hemisphere of normals.
  */
-export type V = [number, number, number];
+import { DEG, dot3 as dot, unit3 as unit, type V } from '../math/helpers.ts';
 
-export const DEG = Math.PI / 180;
-
-export const dot = (a: V, b: V): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-
-export const unit = (a: V): V => {
-  const l = Math.hypot(a[0], a[1], a[2]);
-  return [a[0] / l, a[1] / l, a[2] / l];
-};
+export { DEG, dot, unit, type V };
 
 export const sub = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 

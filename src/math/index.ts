@@ -13,6 +13,7 @@ export {
   halfVector,
   reDot,
   nhDot,
+  ehDot,
   alphaDeg,
   betaDeg,
   rhoDeg,

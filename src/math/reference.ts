@@ -34,7 +34,7 @@ import { hemisphereRule, lobeWidth, negligibleBelow, type HemisphereRule } from 
 import { clampedPow } from './models.ts';
 import { dot, type ReadonlyVec3 } from './vec3.ts';
 import { exponent, finite, inRange } from './validate.ts';
-import { nhDot } from './vectors.ts';
+import { ehDot, nhDot } from './vectors.ts';
 
 /** Throws unless α is a finite roughness above 0; returns it. */
 function roughness(alpha: number): number {
@@ -97,8 +97,7 @@ export function cookTorrance(
     ne = dot(N, E);
   if (!(nl > 0 && ne > 0)) return 0;
   const nh = nhDot(L, N, E);
-  // E·H = √((1 + L·E)/2) for unit vectors, the half angle's cosine.
-  const eh = Math.sqrt(Math.max(0, (1 + dot(L, E)) / 2));
+  const eh = ehDot(L, E);
   const F = f0 === undefined ? 1 : schlickFresnel(f0, eh);
   const G = geometry ? cookTorranceG(nh, ne, nl, eh) : 1;
   return (beckmannD(nh, alpha) * F * G) / (4 * nl * ne);

@@ -54,6 +54,14 @@ export function nhDot(L: ReadonlyVec3, N: ReadonlyVec3, E: ReadonlyVec3): number
   return (dot(N, L) + dot(N, E)) / Math.sqrt(halfLengthSquared(L, E));
 }
 
+/**
+ * E·H = √((1 + L·E)/2) = cos β, β = [L,E]/2 (Figure 1): the same for every normal, from L·E alone; 0 at
+ * L = −E (the limit of any H there).
+ */
+export function ehDot(L: ReadonlyVec3, E: ReadonlyVec3): number {
+  return Math.sqrt(Math.max(0, (1 + dot(L, E)) / 2));
+}
+
 /** α = [L, N] = [N, R] in degrees (Figure 1). */
 export function alphaDeg(L: ReadonlyVec3, N: ReadonlyVec3): number {
   return acosDeg(dot(L, N));

@@ -6,6 +6,7 @@
 import {
   acosDeg,
   blinnSpecular,
+  ehDot,
   nhDot,
   phongSpecular,
   pixelError,
@@ -57,7 +58,7 @@ function litPoint(hit: SphereHit, s: SpecularSettings): LitPoint {
     eh = vec3.dot(E, s.half);
   } else {
     if (vec3.length(vec3.add([0, 0, 0], L, E)) > 0) nh = nhDot(L, N, E);
-    eh = Math.sqrt(Math.max(0, (1 + vec3.dot(L, E)) / 2));
+    eh = ehDot(L, E);
   }
   return { L, N, E, nl: vec3.dot(N, L), re: reDot(L, N, E), nh, eh };
 }

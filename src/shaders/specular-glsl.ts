@@ -7,6 +7,7 @@ import clampedPow from './chunks/clamped-pow.glsl.ts';
 import cookTorranceG from './chunks/cook-torrance-g.glsl.ts';
 import cookTorrance from './chunks/cook-torrance.glsl.ts';
 import divergingColour from './chunks/diverging-colour.glsl.ts';
+import ehDot from './chunks/eh-dot.glsl.ts';
 import nhDot from './chunks/nh-dot.glsl.ts';
 import normalizedBlinnPhong from './chunks/normalized-blinn-phong.glsl.ts';
 import normalizedPhong from './chunks/normalized-phong.glsl.ts';
@@ -22,6 +23,7 @@ export const MATH_GLSL = [
   clampedPow,
   reDot,
   nhDot,
+  ehDot,
   phongSpecular,
   blinnSpecular,
   pixelError,

@@ -25,6 +25,7 @@ const EXPRESSIONS = {
   clampedPow: 'vec4(clampedPow(a.x, a.y))',
   reDot: 'vec4(reDot(a.xyz, b.xyz, c.xyz))',
   nhDot: 'vec4(nhDot(a.xyz, b.xyz, c.xyz))',
+  ehDot: 'vec4(ehDot(a.xyz, c.xyz))',
   phongSpecular: 'vec4(phongSpecular(a.x, a.y, a.z, a.w > 0.5))',
   blinnSpecular: 'vec4(blinnSpecular(a.x, a.y, a.z, a.w > 0.5))',
   pixelError: 'vec4(pixelError(a.x, a.y, a.z, a.w, b.x, b.y > 0.5))',

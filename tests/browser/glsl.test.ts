@@ -14,6 +14,7 @@ import {
   blinnSpecular,
   cookTorrance,
   cookTorranceG,
+  ehDot,
   nhDot,
   normalizedBlinnPhong,
   normalizedPhong,
@@ -111,13 +112,14 @@ describe('GLSL chunks agree with the math module', () => {
     );
   });
 
-  it('reDot and nhDot for unit L, N, E (and nhDot = 0 where L = −E), within 1e-6', async () => {
+  it('reDot, nhDot and ehDot for unit L, N, E (nhDot = 0 where L = −E), within 1e-6', async () => {
     const vs = unitVectors(7);
     const cases = f32(
       vs.flatMap((L) => vs.flatMap((N) => vs.slice(0, 5).map((E) => [...L, 0, ...N, 0, ...E]))),
     );
     const re = await gpu('reDot', cases),
-      nh = await gpu('nhDot', cases);
+      nh = await gpu('nhDot', cases),
+      eh = await gpu('ehDot', cases);
     cases.forEach((c, i) => {
       const L = c.slice(0, 3) as Vec3,
         N = c.slice(4, 7) as Vec3,
@@ -125,6 +127,10 @@ describe('GLSL chunks agree with the math module', () => {
       agree([re[i]?.[0] as number], [reDot(L, N, E)], 1e-6, 0, `reDot ${String(c)}`);
       const opposite = L.every((v, k) => v === -(E[k] as number));
       agree([nh[i]?.[0] as number], [opposite ? 0 : nhDot(L, N, E)], 1e-6, 0, `nhDot ${String(c)}`);
+      // x = (1 + L·E)/2 carries float32 rounding δ ≲ 1.5e-7, and |√(x + δ) − √x| ≤ min(√δ, δ/(2√x)).
+      const x = (1 + L[0] * E[0] + L[1] * E[1] + L[2] * E[2]) / 2;
+      const tol = 1e-6 + Math.min(Math.sqrt(1.5e-7), 1.5e-7 / (2 * Math.sqrt(Math.max(x, 1e-30))));
+      agree([eh[i]?.[0] as number], [ehDot(L, E)], tol, 0, `ehDot ${String(c)}`);
     });
   });
 

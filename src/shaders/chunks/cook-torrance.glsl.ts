@@ -7,7 +7,7 @@ float cookTorrance(vec3 L, vec3 N, vec3 E, float alpha) {
   float nl = dot(N, L), ne = dot(N, E);
   if (!(nl > 0.0 && ne > 0.0)) return 0.0;
   float nh = nhDot(L, N, E);
-  float eh = sqrt(max(0.0, (1.0 + dot(L, E)) / 2.0));
+  float eh = ehDot(L, E);
   return beckmannD(nh, alpha) * cookTorranceG(nh, ne, nl, eh) / (4.0 * nl * ne);
 }
 `;

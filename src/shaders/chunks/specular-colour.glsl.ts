@@ -54,7 +54,7 @@ vec3 specularColour(vec3 P, vec3 N, vec3 E) {
 #ifdef CONSTANT_HALF
   float eh = dot(E, uHalf);
 #else
-  float eh = sqrt(max(0.0, (1.0 + dot(L, E)) / 2.0));
+  float eh = ehDot(L, E);
 #endif
   float three = threeJsBlinnPhong(nh, eh, n, 1.0);
   return divergingColour(255.0 * lit * (three - normalizedBlinnPhong(nh, n, ${BLINN_PHONG_KIND.brdf})));

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import {
   alphaDeg,
   betaDeg,
+  ehDot,
   halfVector,
   nhDot,
   nuDeg,
@@ -18,6 +19,21 @@ import { angleDeg, cross3, dist3, dot3, lin3, norm3, unit3, unitVector } from '.
 const RUNS = { numRuns: 300 };
 /** L and E not (nearly) opposite, so H is well conditioned. */
 const notOpposite = (L: Vec3, E: Vec3) => norm3([L[0] + E[0], L[1] + E[1], L[2] + E[2]]) > 1e-3;
+
+describe('ehDot', () => {
+  it('is E·H for the explicit half vector, cos([L,E]/2), and 0 where L = −E', () => {
+    fc.assert(
+      fc.property(unitVector, unitVector, (L, E) => {
+        fc.pre(notOpposite(L, E));
+        const H = unit3(lin3(L, 1, E, 1));
+        expect(Math.abs(ehDot(L, E) - dot3(E, H))).toBeLessThan(1e-12);
+        expect(Math.abs(ehDot(L, E) - Math.cos((angleDeg(L, E) * Math.PI) / 360))).toBeLessThan(1e-7);
+      }),
+      RUNS,
+    );
+    expect(ehDot([1, 0, 0], [-1, 0, 0])).toBe(0);
+  });
+});
 
 describe('reflectLight and reflectEye', () => {
   it('R = 2(L·N)N − L is a unit vector in the LN plane with [N, R] = [L, N]', () => {

@@ -14,14 +14,31 @@ export function loadPlotly(): Promise<PlotlyStatic> {
 }
 
 /**
- * Plotly's options for every plot here: resizes with the page, no logo, no editing, and WebGL drawn at
- * the screen's pixel ratio (Plotly's default of 2 quadruples the pixels on ordinary screens).
+ * Plotly's options for every plot here: resizes with the page, no logo, no editing, a short toolbar
+ * (zoom, reset and download stay; selection tools a reader has no use for would only add stops to the
+ * keyboard's tab order), and WebGL drawn at the screen's pixel ratio (Plotly's default of 2 quadruples the
+ * pixels on ordinary screens).
  */
 export function plotConfig(): Record<string, unknown> {
   return {
     responsive: true,
     displaylogo: false,
     scrollZoom: false,
+    modeBarButtonsToRemove: [
+      'select2d',
+      'lasso2d',
+      'zoomIn2d',
+      'zoomOut2d',
+      'autoScale2d',
+      'pan2d',
+      'pan3d',
+      'resetCameraLastSave3d',
+      'hoverClosest3d',
+      'hoverClosestCartesian',
+      'hoverCompareCartesian',
+      // Plotly 4's share button sends the data to a chart server, which a reader of this page has none of.
+      'sendChartToCloud',
+    ],
     plotGlPixelRatio: Math.min(2, Math.max(1, window.devicePixelRatio || 1)),
   };
 }

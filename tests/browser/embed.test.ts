@@ -133,6 +133,11 @@ describe('every figure in a docs author’s frame', () => {
       await page.setViewportSize(FIGURE_FRAMES[fig]);
       await openFigure(page, inject('baseUrl'), `fig=${fig}`);
       await page.waitForTimeout(200);
+      // Plotly's toolbar keeps zoom, reset and download only: no share button (it needs a chart server).
+      const tools = await page
+        .locator('.modebar-btn')
+        .evaluateAll((els) => els.map((e) => e.getAttribute('data-title')));
+      expect(tools.filter((t) => /share|lasso|select/i.test(t ?? ''))).toEqual([]);
       const big = await fit(page);
       expect(big.over, 'overflow in the snippet’s frame').toBeLessThanOrEqual(1);
       expect(big.docOver).toBeLessThanOrEqual(0);

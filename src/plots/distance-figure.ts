@@ -18,7 +18,7 @@ import {
   type FiniteSurfaceParams,
   type SweepCurve,
 } from './distance-data.ts';
-import { COLORSCALE, extremeLabel, heatmapLayout } from './figure5-spec.ts';
+import { COLORBAR, COLORSCALE, extremeLabel, heatmapLayout } from './figure5-spec.ts';
 import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
@@ -150,7 +150,7 @@ function surfaceFigure(
         z: sf.z,
         colorscale: COLORSCALE,
         zmid: 0,
-        colorbar: { title: { text: 'Y (pixel levels)', side: 'right' }, thickness: 14, len: 0.8 },
+        colorbar: COLORBAR,
         hovertemplate: 'φ = %{x:.0f}°, θ = %{y:.0f}°<br>Y = %{z:.3f} pixel levels<extra></extra>',
       },
       {

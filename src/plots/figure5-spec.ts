@@ -38,7 +38,8 @@ const HOVER =
   'ρ = %{customdata[3]:.2f}°, ν = %{customdata[4]:.2f}°<br>' +
   'Y = %{z:.3f} pixel levels<extra></extra>';
 
-const COLORBAR = { title: { text: 'Y (pixel levels)', side: 'right' }, thickness: 14, len: 0.8 };
+/** Y's colour bar (also the finite-eye figure's): the title above the bar, as beside it it collides with wide tick labels (±0.5 at small errors). */
+export const COLORBAR = { title: { text: 'Y (pixel levels)', side: 'top' }, thickness: 14, len: 0.8 };
 /** In a phone's column the colour bar lies under the plot, leaving the 3-D box the whole width. */
 const COLORBAR_NARROW = {
   title: { text: 'Y (pixel levels)', side: 'top' },
@@ -52,7 +53,7 @@ const COLORBAR_NARROW = {
 /** The extreme's label: its value (signed) and where it lies; also the finite-eye figure's. */
 export function extremeLabel(e: Figure5Data['extreme']): string {
   const at = `φ = ${fmt(e.phiDeg, 1)}°, θ = ${fmt(e.thetaDeg, 1)}°`;
-  return `largest |Y|: Y = ${fmt(e.value, 2)} at ${at}`;
+  return `Y = ${fmt(e.value, 2)} at ${at} (the largest |Y|)`;
 }
 
 /** The angle axes' common settings: 0°–180° in 30° steps. */
@@ -139,7 +140,7 @@ export function surfaceMarks(d: Figure5Data, colors: PlotColors): Layout[] {
  * box fits across.
  */
 export function surfaceLayout(d: Figure5Data, colors: PlotColors, narrow = false): Layout {
-  const back = narrow ? 1.3 : 1;
+  const back = narrow ? 1.5 : 1;
   return {
     uirevision: 'figure5',
     margin: { l: 0, r: 0, t: 10, b: narrow ? 60 : 0 },

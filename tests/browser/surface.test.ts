@@ -99,7 +99,9 @@ describe('fig=surface', () => {
       return ['xaxis', 'yaxis', 'zaxis'].map((a) => gd.layout.scene[a]?.title.text);
     });
     expect(titles).toEqual(['φ (°)', 'θ (°)', 'Y (pixel levels)']);
-    expect(await page.textContent('.figure5 figcaption')).toContain('largest |Y|: Y = 63.75');
+    expect(await page.textContent('.figure5 figcaption')).toContain(
+      'Y = 63.75 at φ = 45.0°, θ = 75.0° (the largest |Y|)',
+    );
     expect(errors).toEqual([]);
     await page.close();
   });

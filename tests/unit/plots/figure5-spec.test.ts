@@ -57,7 +57,7 @@ describe('surfaceTraces', () => {
   });
 
   it('labels the extreme with its value and place', () => {
-    expect(extremeLabel(data.extreme)).toBe('largest |Y|: Y = 63.75 at φ = 45.0°, θ = 75.0°');
+    expect(extremeLabel(data.extreme)).toBe('Y = 63.75 at φ = 45.0°, θ = 75.0° (the largest |Y|)');
   });
 });
 

@@ -32,19 +32,50 @@ function sections(): string {
     .join('\n');
 }
 
-/** The plugin: index.html gets the typeset sections; other pages are typeset as they are. */
-export function articleHtml(): Plugin {
-  return {
-    name: 'renh-article-html',
-    configureServer(server) {
-      server.watcher.add(SECTIONS);
-      server.watcher.on('change', (file) => {
-        if (file.startsWith(SECTIONS)) server.ws.send({ type: 'full-reload' });
-      });
+/** The KaTeX fonts most of the article's text uses, preloaded so that they do not swap in after first paint. */
+const PRELOADED_FONTS = /(^|\/)KaTeX_(Main-Regular|Math-Italic)-[\w-]+\.woff2$/;
+
+/**
+ * The plugins: index.html gets the typeset sections (other pages are typeset as they are) and, in a
+ * build, preload links for PRELOADED_FONTS, found under their hashed names in the bundle.
+ */
+export function articleHtml(): Plugin[] {
+  return [
+    {
+      name: 'renh-article-html',
+      configureServer(server) {
+        server.watcher.add(SECTIONS);
+        server.watcher.on('change', (file) => {
+          if (file.startsWith(SECTIONS)) server.ws.send({ type: 'full-reload' });
+        });
+      },
+      transformIndexHtml: {
+        order: 'pre',
+        handler: (html) => typeset(html.replace('<!-- article -->', () => sections())),
+      },
     },
-    transformIndexHtml: {
-      order: 'pre',
-      handler: (html) => typeset(html.replace('<!-- article -->', () => sections())),
+    {
+      name: 'renh-article-fonts',
+      apply: 'build',
+      transformIndexHtml: {
+        order: 'post',
+        handler: (_html, ctx) =>
+          !ctx.bundle || !ctx.filename.endsWith('index.html')
+            ? []
+            : Object.keys(ctx.bundle)
+                .filter((name) => PRELOADED_FONTS.test(name))
+                .map((name) => ({
+                  tag: 'link',
+                  attrs: {
+                    rel: 'preload',
+                    as: 'font',
+                    type: 'font/woff2',
+                    crossorigin: '',
+                    href: `./${name}`,
+                  },
+                  injectTo: 'head' as const,
+                })),
+      },
     },
-  };
+  ];
 }

@@ -26,7 +26,8 @@ function smallLayout(colors: PlotColors, x: string, y: string, yRange?: [number,
     plot_bgcolor: 'rgba(0,0,0,0)',
     font: { color: colors.text, size: 12 },
     legend: { orientation: 'h', y: -0.22, font: { size: 11 } },
-    xaxis: { ...axis(x), range: [0, 90], tickvals: [0, 15, 30, 45, 60, 75, 90] },
+    // A degree of room at each end: the marks at ρ = 89.9° stay whole, the x and y zeros apart.
+    xaxis: { ...axis(x), range: [-1, 91], tickvals: [0, 15, 30, 45, 60, 75, 90] },
     yaxis: { ...axis(y), ...(yRange ? { range: yRange } : {}) },
   };
 }

@@ -5,6 +5,7 @@
  * images: no dragging or hovering, and the lab shows the paper's three models only; a note says so.
  */
 import type { FigureView, MountFigure } from '../embed/figure.ts';
+import { EYE } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import { createControls } from '../ui/controls.ts';
 import { showMessage } from '../ui/mount.ts';
@@ -13,7 +14,13 @@ import { drawSphere, specularColour, type CpuModel } from './cpu-sphere.ts';
 import { cellLighting, GRID_CELLS, GRID_LE } from './grid-cells.ts';
 import { createGridFrame } from './grid-frame.ts';
 import { errorLegend } from './legend.ts';
-import { eyeDistance, sphereLighting } from './lighting.ts';
+import {
+  exactSphereLighting,
+  eyeDistance,
+  LIGHTING_PARAMS,
+  SPHERE_PARAMS,
+  sphereLighting,
+} from './lighting.ts';
 import { LOBE_PANELS, panelTitle } from './lobes.ts';
 import {
   columnLighting,
@@ -39,7 +46,13 @@ function canvas2d(className: string): { canvas: HTMLCanvasElement; ctx: CanvasRe
   return { canvas, ctx };
 }
 
-/** Draws one sphere of `size` pixels at (x, y) of `ctx`. */
+/** Sizes `canvas` to w × h pixels, only when that changes (assigning a size clears and reallocates it). */
+function sizeCanvas(canvas: HTMLCanvasElement, w: number, h: number): void {
+  if (canvas.width !== Math.trunc(w)) canvas.width = w;
+  if (canvas.height !== Math.trunc(h)) canvas.height = h;
+}
+
+/** Draws one sphere of `size` pixels at (x, y) of `ctx`, through one image buffer per size. */
 function putSphere(
   ctx: CanvasRenderingContext2D,
   x: number,
@@ -47,10 +60,11 @@ function putSphere(
   size: number,
   ...args: [Parameters<typeof drawSphere>[2], CpuModel, number?]
 ): void {
-  const image = ctx.createImageData(size, size);
-  drawSphere(image.data, size, ...args);
-  ctx.putImageData(image, x, y);
+  if (scratch?.width !== size) scratch = ctx.createImageData(size, size);
+  drawSphere(scratch.data, size, ...args);
+  ctx.putImageData(scratch, x, y);
 }
+let scratch: ImageData | null = null;
 
 /**
  * A view that draws now, then again (on the next frame, merged) when one of `used` changes or, with
@@ -99,19 +113,12 @@ export const mountSphereCpu: MountFigure = (root, store) => {
   root.append(element);
   showMessage(element, NOTE, 'figure-note');
   return Promise.resolve(
-    cpuView(element, ['model', 'le', 'r', 'f', 'nl', 'size'], () => {
+    cpuView(element, SPHERE_PARAMS, () => {
       const s = store.get();
-      canvas.width = canvas.height = s.size;
+      sizeCanvas(canvas, s.size, s.size);
       canvas.style.width = `${s.size}px`;
       legend.hidden = s.model !== 'error';
-      putSphere(
-        ctx,
-        0,
-        0,
-        s.size,
-        sphereLighting({ ...s, az: 0, eye: 'inf', light: 'directional' }),
-        s.model,
-      );
+      putSphere(ctx, 0, 0, s.size, exactSphereLighting(s), s.model);
     }),
   );
 };
@@ -140,12 +147,11 @@ export const mountLabCpu: MountFigure = (root, store) => {
   showMessage(element, NOTE, 'figure-note');
   const view = cpuView(
     element,
-    ['le', 'az', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist'],
+    LIGHTING_PARAMS,
     () => {
       const s: Readonly<State> = store.get();
       const cell = Math.max(96, Math.min(200, Math.floor((root.clientWidth || 600) / 3)));
-      canvas.width = 3 * cell;
-      canvas.height = cell;
+      sizeCanvas(canvas, 3 * cell, cell);
       element.style.setProperty('--lab-cell', `${cell}px`);
       const light = sphereLighting(s);
       panels.forEach((p, k) => {
@@ -180,7 +186,7 @@ export const mountGridCpu: MountFigure = (root, store) => {
         const s = store.get();
         const side = frame.fitSide(root),
           size = side / GRID_LE.length;
-        canvas.width = canvas.height = side;
+        sizeCanvas(canvas, side, side);
         frame.setSide(side);
         frame.label(s.r);
         for (const c of GRID_CELLS)
@@ -217,8 +223,7 @@ export const mountQuadricsCpu: MountFigure = async (root, store) => {
       const cell = frame.fitCell(root);
       if (rasters?.cell !== cell)
         rasters = { cell, images: arrays.map((a) => rasteriseNormals(a.mesh, a.matrix, cell)) };
-      canvas.width = COLUMNS * cell;
-      canvas.height = SHAPES.length * cell;
+      sizeCanvas(canvas, COLUMNS * cell, SHAPES.length * cell);
       frame.setCell(cell);
       frame.label(s.f);
       ctx.fillStyle = '#000';
@@ -228,7 +233,7 @@ export const mountQuadricsCpu: MountFigure = async (root, store) => {
         const light = columnLighting(k, s.f),
           model = MODELS[Math.floor(k / EXPONENTS.length)] as CpuModel;
         rasters.images.forEach((img, row) => {
-          shadeNormals(image.data, img, (N) => specularColour(N, N, [0, 0, 1], light, model));
+          shadeNormals(image.data, img, (N) => specularColour(N, N, EYE, light, model));
           ctx.putImageData(image, Math.round(columnX(k) * cell), row * cell);
         });
       }

@@ -107,11 +107,20 @@ export function shadeNormals(
   for (let k = 0; k < img.size * img.size; k++) {
     const n = img.normals;
     const c = Number.isNaN(n[3 * k])
-      ? ([0, 0, 0] as const)
+      ? null
       : shade(vec3.set(N, n[3 * k] as number, n[3 * k + 1] as number, n[3 * k + 2] as number));
-    out[4 * k] = Math.round(c[0]);
-    out[4 * k + 1] = Math.round(c[1]);
-    out[4 * k + 2] = Math.round(c[2]);
-    out[4 * k + 3] = 255;
+    writeRgb(out, 4 * k, c);
   }
+}
+
+/** Writes sRGB colour `c` (black for null) at byte `k` of an RGBA image, opaque, rounded as a GPU rounds to bytes. */
+export function writeRgb(
+  out: Uint8ClampedArray,
+  k: number,
+  c: readonly [number, number, number] | null,
+): void {
+  out[k] = c ? Math.round(c[0]) : 0;
+  out[k + 1] = c ? Math.round(c[1]) : 0;
+  out[k + 2] = c ? Math.round(c[2]) : 0;
+  out[k + 3] = 255;
 }

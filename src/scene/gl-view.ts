@@ -20,6 +20,8 @@ export interface GlView {
   request(): void;
   /** Whether dispose has run (late updates and events are then ignored). */
   readonly disposed: boolean;
+  /** Adds `fn` to what dispose runs before the renderer is freed, however the view is disposed (the figure's or the test hook's). */
+  onDispose(fn: () => void): void;
   dispose(): void;
 }
 
@@ -32,8 +34,6 @@ export interface GlViewOptions {
   preserveDrawingBuffer?: boolean;
   /** Extra members for the test hook. */
   debug?: Record<string, unknown>;
-  /** Called by dispose before the renderer is freed. */
-  onDispose?: () => void;
 }
 
 /** Creates the canvas's renderer (throws when there is no WebGL 2) and the view around `draw`. */
@@ -42,6 +42,7 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
   let frames = 0,
     raf = 0,
     disposed = false;
+  const cleanups: (() => void)[] = [];
   const draw = () => {
     raf = 0;
     if (disposed) return;
@@ -61,12 +62,13 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
     get disposed() {
       return disposed;
     },
+    onDispose: (fn) => void cleanups.push(fn),
     dispose() {
       if (disposed) return;
       disposed = true;
       cancelAnimationFrame(raf);
       canvas.removeEventListener('webglcontextrestored', request);
-      o.onDispose?.();
+      for (const fn of cleanups) fn();
       for (const g of o.resources.geometries) g.dispose();
       for (const m of o.resources.materials) m.dispose();
       renderer.dispose();
@@ -98,11 +100,10 @@ export function runResizableView(
   resize: () => boolean,
 ): Promise<FigureView> {
   const resizer = new ResizeObserver(() => {
-    // The test hook's dispose ends the view without this function's dispose: stop watching then too.
-    if (view.disposed) resizer.disconnect();
-    else if (resize()) view.request();
+    if (resize()) view.request();
   });
   resizer.observe(root);
+  view.onDispose(() => resizer.disconnect());
   apply(store.get());
   resize();
   view.draw();
@@ -112,9 +113,6 @@ export function runResizableView(
       apply(s);
       view.request();
     },
-    dispose() {
-      resizer.disconnect();
-      view.dispose();
-    },
+    dispose: () => view.dispose(),
   });
 }

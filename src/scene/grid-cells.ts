@@ -2,9 +2,8 @@
  * Figure 2's layout (section "Images Relating the Two Lighting Models"): columns [L,E] = 0°, 45°, 90°,
  * 135°, 160°; rows R.E, then N.H with f = 1, 2, 4, 6; E = [0, 0, 1], L = [Lx, 0, Lz], N·L cut-off on.
  */
-import { halfVectorInFrame } from '../math/index.ts';
 import type { Model, SpecularSettings } from '../shaders/specular-uniforms.ts';
-import { lightDirection } from './lighting.ts';
+import { directionalLighting } from './lighting.ts';
 
 /** Figure 2's columns: the angles [L,E] between light and eye, in degrees. */
 export const GRID_LE = [0, 45, 90, 135, 160] as const;
@@ -45,13 +44,5 @@ export function forEachViewport(
 
 /** A cell's lighting for exponent r: the paper's frame at its [L,E], directional, constant H, N·L cut-off on. */
 export function cellLighting(cell: GridCell, r: number): SpecularSettings {
-  return {
-    light: lightDirection(cell.le, 0),
-    pointLight: false,
-    half: halfVectorInFrame([0, 0, 0], cell.le),
-    constantHalf: true,
-    r,
-    f: cell.f,
-    cutoff: true,
-  };
+  return directionalLighting(cell.le, 0, r, cell.f, true);
 }

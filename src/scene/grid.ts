@@ -48,10 +48,6 @@ export const mount: MountFigure = (root, store) => {
     store,
     resources: { geometries: [geometry], materials },
     draw: drawOurs,
-    onDispose: () => {
-      disposeBaseline();
-      element.remove();
-    },
     debug: {
       setSide(px) {
         fixedSide = px;
@@ -72,6 +68,10 @@ export const mount: MountFigure = (root, store) => {
 
   const frame = createGridFrame(canvas, store);
   const element = frame.element;
+  view.onDispose(() => {
+    disposeBaseline();
+    element.remove();
+  });
   root.append(element);
 
   const apply = (s: Readonly<State>) => {

@@ -3,19 +3,7 @@
  * their difference, all computed by the math module from the light and eye at that point of the sphere;
  * for the physically based lobes (lobes.ts), N·L and each displayed model's BRDF and pixel instead.
  */
-import {
-  acosDeg,
-  blinnSpecular,
-  ehDot,
-  nhDot,
-  phongSpecular,
-  pixelError,
-  reDot,
-  rhoDeg,
-  toPaperFrame,
-  vec3,
-  type Vec3,
-} from '../math/index.ts';
+import { acosDeg, rhoDeg, toPaperFrame, type Vec3 } from '../math/index.ts';
 import { fmt } from '../ui/format.ts';
 import type { SpecularSettings } from '../shaders/specular-uniforms.ts';
 import {
@@ -28,6 +16,7 @@ import {
   type Panel,
   type PanelReading,
 } from './lobes.ts';
+import { litPoint, paperPixels } from './lit-point.ts';
 import type { SphereHit } from './sphere-hit.ts';
 
 /** What the readout shows for one pixel. */
@@ -44,28 +33,8 @@ export interface PixelValues {
   error: number;
 }
 
-/** The point at `hit` lit as the shaders light it (point or directional light, H constant or not). */
-function litPoint(hit: SphereHit, s: SpecularSettings): LitPoint {
-  const N = hit.P,
-    E = hit.E;
-  const L = s.pointLight ? vec3.normalize([0, 0, 0], vec3.sub([0, 0, 0], s.light, N)) : vec3.clone(s.light);
-  // As the shader: the constant H of a directional light seen from infinity, else nhDot, which is
-  // undefined where L = −E (taken as 0 there, no highlight).
-  let nh = 0,
-    eh: number;
-  if (s.constantHalf) {
-    nh = vec3.dot(N, s.half);
-    eh = vec3.dot(E, s.half);
-  } else {
-    if (vec3.length(vec3.add([0, 0, 0], L, E)) > 0) nh = nhDot(L, N, E);
-    eh = ehDot(L, E);
-  }
-  return { L, N, E, nl: vec3.dot(N, L), re: reDot(L, N, E), nh, eh };
-}
-
-/** The pixel at `hit` lit as the shaders light it, with the paper's two models and their difference. */
-export function pixelValues(hit: SphereHit, s: SpecularSettings): PixelValues {
-  const p = litPoint(hit, s);
+/** A lit point's readout values: its normal in the paper's frame, its angles and the paper's pixels. */
+function valuesAt(p: LitPoint, s: SpecularSettings): PixelValues {
   const frame = toPaperFrame(p.L, p.N, p.E);
   return {
     normal: frame.normal,
@@ -75,10 +44,13 @@ export function pixelValues(hit: SphereHit, s: SpecularSettings): PixelValues {
     nuDeg: acosDeg(p.nh),
     re: p.re,
     nh: p.nh,
-    rePixel: 255 * phongSpecular(p.re, s.r, p.nl, s.cutoff),
-    nhPixel: 255 * blinnSpecular(p.nh, s.f * s.r, p.nl, s.cutoff),
-    error: pixelError(p.re, p.nh, s.r, s.f, p.nl, s.cutoff),
+    ...paperPixels(p, s),
   };
+}
+
+/** The pixel at `hit` lit as the shaders light it, with the paper's two models and their difference. */
+export function pixelValues(hit: SphereHit, s: SpecularSettings): PixelValues {
+  return valuesAt(litPoint(hit.P, hit.P, hit.E, s), s);
 }
 
 /** What the readout shows for one pixel of the lab: the paper's values, N·L and each lobe's reading. */
@@ -89,11 +61,11 @@ export interface LabValues extends PixelValues {
 
 /** The lab's values at `hit` for a lobe setting under `exposure` (lobes.ts), from the math module. */
 export function labValues(hit: SphereHit, s: SpecularSettings, lobe: Lobe, exposure: number): LabValues {
-  const p = litPoint(hit, s);
+  const p = litPoint(hit.P, hit.P, hit.E, s);
   const readings: Partial<Record<Panel, PanelReading>> = {};
   for (const panel of LOBE_PANELS[lobe].filter(isPhysical))
     readings[panel] = panelReading(panel, p, s.r, s.f, exposure);
-  return { ...pixelValues(hit, s), nl: p.nl, readings };
+  return { ...valuesAt(p, s), nl: p.nl, readings };
 }
 
 /** A row of the readout: its label and how it shows a pixel's values. */

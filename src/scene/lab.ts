@@ -18,7 +18,7 @@ import { onHover, setHover, type HoverNormal } from '../ui/hover.ts';
 import { createGlView } from './gl-view.ts';
 import { createReadout, labValues, readoutRows } from './lab-readout.ts';
 import { errorLegend } from './legend.ts';
-import { azimuthBasis, eyeDistance, sphereLighting } from './lighting.ts';
+import { azimuthBasis, eyeDistance, LIGHTING_PARAMS, sphereLighting } from './lighting.ts';
 import {
   isDifference,
   LOBE_PANELS,
@@ -38,18 +38,7 @@ const SLOTS: readonly Slot[] = [0, 1, 2];
 /** One value per sphere. */
 const perSlot = <T>(make: (k: Slot) => T): [T, T, T] => [make(0), make(1), make(2)];
 /** The settings the lab follows. */
-const USED: readonly ParamName[] = [
-  'le',
-  'az',
-  'r',
-  'f',
-  'nl',
-  'eye',
-  'eyeDist',
-  'light',
-  'lightDist',
-  'lobe',
-];
+const USED: readonly ParamName[] = [...LIGHTING_PARAMS, 'lobe'];
 const MAX_WIDTH = 960;
 
 /** The sphere material's model for a panel; three.js's own sphere leaves its slot's material idle. */
@@ -96,14 +85,6 @@ export const mount: MountFigure = (root, store) => {
       draw: () => view.draw(),
       /** How many shader programs the renderer holds. */
       programs: () => view.renderer.info.programs?.length ?? 0,
-    },
-    onDispose: () => {
-      phong?.dispose();
-      resizer.disconnect();
-      offHover();
-      controls.dispose();
-      lobeControls.dispose();
-      element.remove();
     },
   });
 
@@ -274,6 +255,14 @@ export const mount: MountFigure = (root, store) => {
     mark(N ? viewportOf(N, eyeDistance(s)) : null);
   });
 
+  view.onDispose(() => {
+    phong?.dispose();
+    resizer.disconnect();
+    offHover();
+    controls.dispose();
+    lobeControls.dispose();
+    element.remove();
+  });
   applyLobe(lobe);
   apply(store.get());
   resize();

@@ -11,7 +11,7 @@ import {
   type FrameBasis,
   type Vec3,
 } from '../math/index.ts';
-import type { State } from '../state/params.ts';
+import type { ParamName, State } from '../state/params.ts';
 import type { SpecularSettings } from '../shaders/specular-uniforms.ts';
 
 /** The paper frame's axes for azimuth az: x = [cos az, −sin az, 0], y = [sin az, cos az, 0], z = E. */
@@ -26,11 +26,27 @@ export function lightDirection(leDeg: number, azDeg: number): Vec3 {
   return fromPaperFrame([0, 0, 0], azimuthBasis(azDeg), lightInFrame([0, 0, 0], leDeg));
 }
 
-/** The settings that matter to the lighting of a sphere view. */
-export type LightingState = Pick<
-  State,
-  'le' | 'az' | 'r' | 'f' | 'nl' | 'eye' | 'eyeDist' | 'light' | 'lightDist'
->;
+/** The unit half vector H between that light and the eye E = +z. */
+export function halfDirection(leDeg: number, azDeg: number): Vec3 {
+  return fromPaperFrame([0, 0, 0], azimuthBasis(azDeg), halfVectorInFrame([0, 0, 0], leDeg));
+}
+
+/** The settings that matter to the lighting of a sphere view (the lab's, and its CPU drawing's). */
+export const LIGHTING_PARAMS = [
+  'le',
+  'az',
+  'r',
+  'f',
+  'nl',
+  'eye',
+  'eyeDist',
+  'light',
+  'lightDist',
+] as const satisfies readonly ParamName[];
+export type LightingState = Pick<State, (typeof LIGHTING_PARAMS)[number]>;
+
+/** The settings the exact sphere (fig=sphere) follows, in WebGL and on the CPU. */
+export const SPHERE_PARAMS: readonly ParamName[] = ['model', 'le', 'r', 'f', 'nl', 'size'];
 
 /** The eye distance the sphere material and picking use: 0 for the eye at infinity. */
 export function eyeDistance(s: Pick<State, 'eye' | 'eyeDist'>): number {
@@ -41,14 +57,30 @@ export function eyeDistance(s: Pick<State, 'eye' | 'eyeDist'>): number {
 export function sphereLighting(s: LightingState): SpecularSettings {
   const dir = lightDirection(s.le, s.az);
   const pointLight = s.light === 'point';
-  const half = fromPaperFrame([0, 0, 0], azimuthBasis(s.az), halfVectorInFrame([0, 0, 0], s.le));
   return {
     light: pointLight ? [dir[0] * s.lightDist, dir[1] * s.lightDist, dir[2] * s.lightDist] : dir,
     pointLight,
-    half,
+    half: halfDirection(s.le, s.az),
     constantHalf: !pointLight && s.eye === 'inf',
     r: s.r,
     f: s.f,
     cutoff: s.nl,
   };
+}
+
+/** The exact sphere's lighting (the fig=sphere contract): the paper's light, no azimuth, the eye at infinity. */
+export function exactSphereLighting(s: LightingState): SpecularSettings {
+  return sphereLighting({ ...s, az: 0, eye: 'inf', light: 'directional' });
+}
+
+/** A directional light at (le, az) seen from infinity, so H is constant: Figure 2's cells, Figure 3's columns. */
+export function directionalLighting(
+  leDeg: number,
+  azDeg: number,
+  r: number,
+  f: number,
+  cutoff: boolean,
+): SpecularSettings {
+  const light = lightDirection(leDeg, azDeg);
+  return { light, pointLight: false, half: halfDirection(leDeg, azDeg), constantHalf: true, r, f, cutoff };
 }

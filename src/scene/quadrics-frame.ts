@@ -4,9 +4,9 @@
  * between the panels, the three shapes down the left; the light both use; the titles, column heads and
  * row labels around the canvas, and the cell size that fits the column.
  */
-import { fromPaperFrame, halfVectorInFrame, type Vec3 } from '../math/index.ts';
+import type { Vec3 } from '../math/index.ts';
 import type { SpecularSettings } from '../shaders/specular-uniforms.ts';
-import { azimuthBasis, lightDirection } from './lighting.ts';
+import { directionalLighting, halfDirection } from './lighting.ts';
 
 /** Figure 3's R.E exponents, one per column (N.H uses four times each). */
 export const EXPONENTS = [4, 8, 16, 32] as const;
@@ -23,21 +23,12 @@ export const COLUMNS = 2 * EXPONENTS.length + 0.5;
 
 /** Figure 3's half vector H in view space (E = +z), for its light. */
 export function figure3Half(): Vec3 {
-  return fromPaperFrame([0, 0, 0], azimuthBasis(LIGHT_AZ), halfVectorInFrame([0, 0, 0], LIGHT_LE));
+  return halfDirection(LIGHT_LE, LIGHT_AZ);
 }
 
 /** The specular settings of column k (0–7: R.E's four r, then N.H's) for the state's f. */
 export function columnLighting(k: number, f: number): SpecularSettings {
-  const r = EXPONENTS[k % EXPONENTS.length] as number;
-  return {
-    light: lightDirection(LIGHT_LE, LIGHT_AZ),
-    pointLight: false,
-    half: figure3Half(),
-    constantHalf: true,
-    r,
-    f,
-    cutoff: true,
-  };
+  return directionalLighting(LIGHT_LE, LIGHT_AZ, EXPONENTS[k % EXPONENTS.length] as number, f, true);
 }
 
 /** The left edge of column k in cells (the second panel starts after a half-cell gap). */

@@ -48,11 +48,11 @@ export const mount: MountFigure = (root, store) => {
         });
       });
     },
-    onDispose: () => element.remove(),
   });
 
   const frame = createQuadricsFrame(canvas);
   const element = frame.element;
+  view.onDispose(() => element.remove());
   root.append(element);
 
   const apply = (s: Readonly<State>) => {

@@ -5,16 +5,13 @@
  */
 import { Camera, Mesh, Scene } from 'three';
 import type { MountFigure } from '../embed/figure.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { State } from '../state/params.ts';
 import { createSphereMaterial, createViewportTriangle } from '../shaders/sphere-material.ts';
 import { setModel, setSpecular } from '../shaders/specular-uniforms.ts';
 import { createGlView } from './gl-view.ts';
 import { errorLegend } from './legend.ts';
-import { sphereLighting } from './lighting.ts';
+import { exactSphereLighting, SPHERE_PARAMS } from './lighting.ts';
 import './scene.css';
-
-/** The settings the exact sphere follows. */
-const USED: readonly ParamName[] = ['model', 'le', 'r', 'f', 'nl', 'size'];
 
 /** Mounts the exact sphere into `root`; resolves once its first frame is drawn. */
 export const mount: MountFigure = (root, store) => {
@@ -43,8 +40,7 @@ export const mount: MountFigure = (root, store) => {
     // setSize reallocates the drawing buffer even for the same size: only when it changes.
     if (canvas.style.width !== `${s.size}px`) view.renderer.setSize(s.size, s.size);
     setModel(material, s.model);
-    // The contract's frame: the paper's light (no azimuth), eye at infinity, directional light.
-    setSpecular(material, sphereLighting({ ...s, az: 0, eye: 'inf', light: 'directional' }));
+    setSpecular(material, exactSphereLighting(s));
     legend.hidden = s.model !== 'error';
   };
   apply(store.get());
@@ -52,7 +48,7 @@ export const mount: MountFigure = (root, store) => {
   view.draw();
   return Promise.resolve({
     update(s, changed) {
-      if (view.disposed || !USED.some((n) => changed.has(n))) return;
+      if (view.disposed || !SPHERE_PARAMS.some((n) => changed.has(n))) return;
       apply(s);
       view.request();
     },

@@ -40,8 +40,9 @@ import {
   negligibleBelow,
   type HemisphereRule,
 } from './hemisphere.ts';
-import { maxPixelError, yCoplanar, type MaxError } from './maxima.ts';
-import { argmaxP, minimise1D } from './minimise.ts';
+import { yCoplanar } from './errors.ts';
+import { maxPixelError, type MaxError } from './maxima.ts';
+import { argmaxP, bisectWhere, minimise1D } from './minimise.ts';
 import { clampedPow } from './models.ts';
 import { exponent, inRange } from './validate.ts';
 
@@ -105,12 +106,7 @@ function maxAbs(leDeg: number, r: number, f: number): number {
 function crossing(leDeg: number, r: number, lo: number, hi: number): number {
   if (maxPixelError(leDeg, r, lo).value >= 0) return lo;
   if (maxPixelError(leDeg, r, hi).value < 0) return hi;
-  while (hi - lo > 1e-12 * hi) {
-    const mid = (lo + hi) / 2;
-    if (maxPixelError(leDeg, r, mid).value >= 0) hi = mid;
-    else lo = mid;
-  }
-  return hi;
+  return bisectWhere((f) => maxPixelError(leDeg, r, f).value >= 0, lo, hi, 1e-12 * hi)[1];
 }
 
 /**
@@ -120,12 +116,7 @@ function crossing(leDeg: number, r: number, lo: number, hi: number): number {
 function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: number): number {
   const cap = level * (1 + 1e-7) + 1e-12;
   if (maxAbs(leDeg, r, hi) <= cap) return hi;
-  while (hi - lo > 1e-12 * hi) {
-    const mid = (lo + hi) / 2;
-    if (maxAbs(leDeg, r, mid) <= cap) lo = mid;
-    else hi = mid;
-  }
-  return lo;
+  return bisectWhere((f) => maxAbs(leDeg, r, f) > cap, lo, hi, 1e-12 * hi)[0];
 }
 
 /** The 'max' metric: the crossing of u and v, and the plateau of minimisers that may follow it. */

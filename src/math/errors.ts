@@ -3,17 +3,23 @@
  * error Y = 255((R·E)^r − (N·H)^{fr}) over the normals of the paper's frame, with its surface and statistics.
  */
 import { DEG } from './angles.ts';
-import { blinnSpecular, clampedPow, phongSpecular } from './models.ts';
+import { clampedPow } from './models.ts';
 import { exponent, finite, inRange, integerInRange } from './validate.ts';
+
+/**
+ * Y⁻(p) = 255((2p² − 1)^r − p^n): Figure 5's Y for the coplanar normal with N·H = p, where R·E = 2p² − 1
+ * (eq. 3), both clamped at 0; the negated eq. 6 with n = fr. Unchecked (an inner-loop kernel).
+ */
+export function yCoplanar(p: number, r: number, n: number): number {
+  return 255 * (clampedPow(2 * p * p - 1, r) - clampedPow(p, n));
+}
 
 /** Eq. 6 / Table 2: 255(cos^{fr} ν − cos^r ρ) with ν = ρ/2 (coplanar L, N, E), cos ρ clamped at 0. */
 export function coplanarPixelError(rhoDeg: number, r: number, f = 4): number {
   inRange('rho', rhoDeg, 0, 180);
   exponent('r', r);
   exponent('f', f);
-  return (
-    255 * (blinnSpecular(Math.cos((rhoDeg * DEG) / 2), f * r) - phongSpecular(Math.cos(rhoDeg * DEG), r))
-  );
+  return 0 - yCoplanar(Math.cos((rhoDeg * DEG) / 2), r, f * r); // 0 − y: never −0
 }
 
 /** Options of the error surface: [L,E] in degrees, r, f, grid size, and the optional N·L ≤ 0 cut-off. */

@@ -24,6 +24,7 @@ import { lobeWidth } from './hemisphere.ts';
 import { surfaceGrid, type ErrorSurface } from './errors.ts';
 import type { MaxError } from './maxima.ts';
 import { maxPixelError } from './maxima.ts';
+import { bisectWhere } from './minimise.ts';
 import { clampedPow } from './models.ts';
 import { exponent, finite, inRange, integerInRange } from './validate.ts';
 
@@ -382,13 +383,7 @@ export function highlightPoint(options: FiniteOptions): HighlightPoint {
     const [aL, aE] = anglesAt(s, psi);
     return aL + aE - 2 * psi;
   };
-  let lo = 0,
-    hi = options.leDeg * DEG;
-  for (let k = 0; k < 200 && hi - lo > 1e-15; k++) {
-    const mid = (lo + hi) / 2;
-    if (g(mid) > 0) lo = mid;
-    else hi = mid;
-  }
+  const [lo, hi] = bisectWhere((t) => g(t) <= 0, 0, options.leDeg * DEG, 1e-15);
   const psi = (lo + hi) / 2;
   const [aL, aE] = anglesAt(s, psi);
   const signed = (aL - aE) / DEG;

@@ -18,13 +18,9 @@
  */
 import { acosDeg, DEG } from './angles.ts';
 import { argmaxP } from './minimise.ts';
+import { yCoplanar } from './errors.ts';
 import { clampedPow } from './models.ts';
 import { exponent, inRange } from './validate.ts';
-
-/** Y⁻(p) = 255((2p² − 1)^r − p^n): Y for the coplanar normal with N·H = p (the negated eq. 6, n = fr). */
-export function yCoplanar(p: number, r: number, n: number): number {
-  return 255 * (clampedPow(2 * p * p - 1, r) - clampedPow(p, n));
-}
 
 /** The extreme of Y with the largest magnitude (signed) and where it lies in the paper's frame. */
 export interface MaxError {
@@ -63,8 +59,9 @@ export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): 
     // N = p·H + √(1 − p²)·ŷ: θ = atan2(p, √(1 − p²)), on the meridian through H (exact for p near 0 too).
     return { value: yUp, phiDeg: phiH, thetaDeg: Math.atan2(pUp, Math.sqrt(1 - pUp * pUp)) / DEG };
   }
-  // N coplanar with L and E at ν = acos p from H, on the side away from L (always inside φ ≤ 180°), or on
-  // L's side where the cut-off zeroes that one (ν ≥ 90° − β = φ_H).
+  // N coplanar with L and E at ν = acos p from H: on the side away from L (always inside φ ≤ 180°), or,
+  // with the cut-off, on L's side, where N·L = cos(β − ν) > 0 for every p ≥ sin β searched (the other
+  // side's N·L = cos(β + ν) reaches 0 at that end).
   const nu = acosDeg(pLo);
-  return { value: yLo, phiDeg: cutoff && nu >= phiH ? phiH - nu : phiH + nu, thetaDeg: 90 };
+  return { value: yLo, phiDeg: cutoff ? Math.max(0, phiH - nu) : phiH + nu, thetaDeg: 90 };
 }

@@ -60,33 +60,65 @@ export function minimise1D(
   return best;
 }
 
-/** The p in [pMin, 1] maximising g, by minimise1D in w = p^m (m, the larger exponent, spreads a narrow peak near p = 1 over w). */
+/**
+ * The p in [pMin, 1] maximising g: minimise1D in w = p^m (m, the larger exponent, spreads a narrow peak
+ * near p = 1 over w) and in p itself (a peak at small p, which w = p^m squeezes below resolution, and
+ * where pMin^m underflows), the better of the two.
+ */
 export function argmaxP(g: (p: number) => number, m: number, pMin = 0): number {
   const inv = 1 / m;
-  return Math.pow(
-    minimise1D((w) => -g(Math.pow(w, inv)), Math.pow(pMin, m), 1, 64, 1e-12),
-    inv,
+  const inW = Math.max(
+    pMin,
+    Math.pow(
+      minimise1D((w) => -g(Math.pow(w, inv)), Math.pow(pMin, m), 1, 64, 1e-12),
+      inv,
+    ),
   );
+  const inP = minimise1D((p) => -g(p), pMin, 1, 64, 1e-12);
+  return g(inP) > g(inW) ? inP : inW;
 }
 
 /**
- * The x in [lo, hi] where g changes sign, by bisection to |Δx| ≤ tol: g(lo) and g(hi) must have opposite
- * signs (g continuous and monotone in between, so the crossing is unique). Throws a RangeError otherwise.
+ * Bisection on a predicate that is false at `lo` and true at `hi` (and flips once in between): the final
+ * bracket [a, b], pred(a) false and pred(b) true, with b − a ≤ tol (or as narrow as doubles allow).
  */
-export function bisect(g: (x: number) => number, lo: number, hi: number, tol: number): number {
-  let gLo = g(lo);
-  const gHi = g(hi);
-  if (!(gLo * gHi <= 0)) throw new RangeError(`no sign change of g between ${lo} and ${hi}`);
+export function bisectWhere(
+  pred: (x: number) => boolean,
+  lo: number,
+  hi: number,
+  tol: number,
+): [number, number] {
   let a = lo,
     b = hi;
   while (b - a > tol) {
-    const m = (a + b) / 2,
-      gm = g(m);
-    if (gLo * gm <= 0) b = m;
-    else {
-      a = m;
-      gLo = gm;
-    }
+    const m = (a + b) / 2;
+    if (m <= a || m >= b) break;
+    if (pred(m)) b = m;
+    else a = m;
   }
-  return (a + b) / 2;
+  return [a, b];
+}
+
+/**
+ * The first x in [lo, hi] where g changes sign: a scan of `scan` + 1 even points for the first sign change
+ * (so g need not be monotone), then bisection inside it to |Δx| ≤ tol. Null when the scan sees none.
+ */
+export function firstCrossing(
+  g: (x: number) => number,
+  lo: number,
+  hi: number,
+  scan: number,
+  tol: number,
+): number | null {
+  const below = g(lo) < 0;
+  let prev = lo;
+  for (let k = 1; k <= scan; k++) {
+    const x = lo + ((hi - lo) * k) / scan;
+    if (g(x) < 0 !== below) {
+      const [a, b] = bisectWhere((t) => g(t) < 0 !== below, prev, x, tol);
+      return (a + b) / 2;
+    }
+    prev = x;
+  }
+  return null;
 }

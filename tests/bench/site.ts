@@ -39,7 +39,10 @@ async function loadOnce(
       const at = performance.now();
       el.scrollIntoView({ block: 'nearest' });
       if (el.dataset.ready !== 'true')
-        await new Promise((done) => el.addEventListener('ready', done, { once: true }));
+        await new Promise((done, fail) => {
+          el.addEventListener('ready', done, { once: true });
+          setTimeout(() => fail(new Error(`${el.dataset.figure ?? '?'} not ready in 30 s`)), 30_000);
+        });
       out.push([`${k + 1}. ${el.dataset.figure ?? '?'}`, Math.round(performance.now() - at)]);
     }
     return out;

@@ -178,7 +178,8 @@ describe("bestFactor 'max'", () => {
       expect(Math.abs(maxPixelError(170, 10, f).value)).toBeCloseTo(level, 9);
     }
     expect(Math.abs(maxPixelError(170, 10, b.fLow * 0.9).value)).toBeGreaterThan(level + 1);
-    expect(Math.abs(maxPixelError(170, 10, b.fHigh * 1.1).value)).toBeGreaterThan(level + 0.01);
+    // Past the plateau the meridian's peak (at small p) rises off the level, quadratically at first.
+    expect(Math.abs(maxPixelError(170, 10, b.fHigh * 1.2).value)).toBeGreaterThan(level + 0.01);
     // [L,E] = 180°: 255 for every f; r = 0: 0 for every f. Both return the smallest f of the range.
     expect(bestFactor(180, 10)).toEqual({ f: F_RANGE[0], error: 255, fLow: F_RANGE[0], fHigh: F_RANGE[1] });
     expect(bestFactor(60, 0)).toEqual({ f: F_RANGE[0], error: 0, fLow: F_RANGE[0], fHigh: F_RANGE[1] });

@@ -175,8 +175,9 @@ describe('maxPixelErrorFinite', () => {
     }
   });
 
-  it('with the cut-off at infinity searches in 2-D (maxPixelError has no cut-off)', () => {
+  it('with the cut-off at infinity is maxPixelError with the cut-off, at a normal the cut-off draws', () => {
     const m = maxPixelErrorFinite({ leDeg: 150, r: 10, cutoff: true });
+    expect(m).toEqual(maxPixelError(150, 10, 4, true));
     expect(m.value).toBeCloseTo(yScene({ leDeg: 150, r: 10 }, m.phiDeg, m.thetaDeg), 6);
     const N = normal(m.phiDeg, m.thetaDeg);
     expect(dot(N, lightDir(150))).toBeGreaterThan(0);

@@ -60,10 +60,12 @@ describe('src/math/index.ts', () => {
     expect(math.surfaceStats([1, 3]).mean).toBe(2);
     const m = math.maxPixelError(90, 10);
     near(m.value, 255 / 4); // at [L,E] = 90°, f = 4: 255(p^{2r} − p^{4r}) peaks at 1/4
+    // The tables on the paper's axes: Table 1 at ρ = 5° is eq. 5 there, Table 3 at 90° the peak above.
     const t = math.computeTables();
-    expect(t.table1.f[0]).toBe(math.table1().f[0]);
-    expect(t.table2.error[1]?.[1]).toBe(math.table2().error[1]?.[1]);
-    expect(t.table3.max_error[0]?.[3]).toBe(math.table3().max_error[0]?.[3]);
-    expect(t.table1.rho_deg).toEqual([...math.PAPER_AXES.table1Rho]);
+    expect(t.table1.rho_deg[0]).toBe(5);
+    expect(t.table1.f[0]).toBe(math.requiredF(5));
+    expect(t.table2.error[0]?.[0]).toBe(math.coplanarPixelError(10, 5));
+    expect(t.table3.le_deg[3]).toBe(90);
+    near(t.table3.max_error[0]?.[3] as number, 255 / 4);
   });
 });

@@ -115,6 +115,18 @@ describe('maxPixelError against a brute-force search over (φ, θ)', () => {
   }
 });
 
+describe('maxPixelError where the meridian peaks at small p (a small f)', () => {
+  it('matches a dense scan of Y along the meridian through H (a search in w = p^m alone misses it)', () => {
+    const [le, r, f] = [179, 20, 0.3];
+    const m = maxPixelError(le, r, f);
+    let best = -Infinity;
+    for (let k = 0; k <= 900_000; k++) best = Math.max(best, yReference(le, 90 - le / 2, k / 10_000, r, f));
+    expect(m.phiDeg).toBeCloseTo(90 - le / 2, 12);
+    expect(Math.abs(m.value - best)).toBeLessThan(1e-6);
+    expect(Math.abs(yReference(le, m.phiDeg, m.thetaDeg, r, f) - m.value)).toBeLessThan(1e-8);
+  });
+});
+
 describe('maxPixelError with the N·L cut-off, against a brute-force search of the zeroed Y', () => {
   // Without the cut-off these cases' extreme is the coplanar minimum at N·L ≤ 0 (ν ≥ 90° − [L,E]/2).
   const cases: [number, number, number][] = [
@@ -123,6 +135,11 @@ describe('maxPixelError with the N·L cut-off, against a brute-force search of t
     [120, 1, 2],
     [150, 0.5, 4],
     [170, 2, 1],
+    // The plane's search ends at p = sin β, where ν rounds to just below 90° − β: L's side is drawn.
+    [95, 1, 1],
+    [104, 1, 1],
+    // The meridian's peak at small p (near the pole, which the cut-off zeroes).
+    [175, 60, 0.05],
     // and cases where it changes nothing.
     [90, 10, 4],
     [30, 1, 1],

@@ -6,7 +6,7 @@ import {
   leWhereStdReaches,
   surfaceStats,
 } from '../../../src/math/index.ts';
-import { bisect } from '../../../src/math/minimise.ts';
+import { bisectWhere, firstCrossing } from '../../../src/math/minimise.ts';
 
 /** The worst coplanar |error| at exponent r, by a dense scan of eq. 6 over ρ (independent of maxima.ts). */
 function worstCoplanar(r: number, f: number): number {
@@ -18,11 +18,15 @@ function worstCoplanar(r: number, f: number): number {
 const std = (le: number, r: number) =>
   surfaceStats(errorSurface({ leDeg: le, r, f: 4, nPhi: 181, nTheta: 181 }).z).std;
 
-describe('bisect', () => {
-  it('finds a crossing to the tolerance and refuses a bracket without a sign change', () => {
-    expect(bisect((x) => x * x - 2, 0, 2, 1e-12)).toBeCloseTo(Math.SQRT2, 11);
-    expect(bisect((x) => 1 - x, 0, 3, 1e-9)).toBeCloseTo(1, 8);
-    expect(() => bisect((x) => x + 1, 0, 1, 1e-6)).toThrow(RangeError);
+describe('bisectWhere and firstCrossing', () => {
+  it('narrow a bracket to the tolerance, find the first of several crossings, and report none', () => {
+    const [a, b] = bisectWhere((x) => x * x > 2, 0, 2, 1e-12);
+    expect(b - a).toBeLessThanOrEqual(1e-12);
+    expect(a).toBeLessThanOrEqual(Math.SQRT2);
+    expect(b).toBeGreaterThanOrEqual(Math.SQRT2);
+    // cos x − 0.5 crosses at π/3 and 5π/3: the first one.
+    expect(firstCrossing((x) => Math.cos(x) - 0.5, 0, 6, 60, 1e-12)).toBeCloseTo(Math.PI / 3, 11);
+    expect(firstCrossing((x) => x + 1, 0, 1, 10, 1e-6)).toBeNull();
   });
 });
 
@@ -57,6 +61,15 @@ describe('leWhereStdReaches', () => {
       expect(std((le as number) - 0.5, r)).toBeLessThan(10);
       expect(std((le as number) + 0.5, r)).toBeGreaterThan(10);
     }
+  });
+  it('finds the first crossing where the standard deviation first falls (r = 1), not only a monotone one', () => {
+    // At r = 1 the standard deviation falls from [L,E] = 0° to about 60°, then rises past 100 levels.
+    expect(std(0, 1)).toBeGreaterThan(15);
+    expect(std(60, 1)).toBeLessThan(15);
+    const le = leWhereStdReaches(15, 1) as number;
+    expect(le).not.toBeNull();
+    expect(std(le - 0.5, 1)).toBeGreaterThan(15);
+    expect(std(le + 0.5, 1)).toBeLessThan(15);
   });
   it('moves to larger [L,E] as the exponent grows, and is null for an unreachable level', () => {
     expect(leWhereStdReaches(10, 180) as number).toBeGreaterThan(leWhereStdReaches(10, 40) as number);

@@ -24,8 +24,7 @@ import {
 } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
-import { fmt } from '../ui/format.ts';
-import { errorMessage } from '../ui/mount.ts';
+import { errorMessage, fmt } from '../ui/format.ts';
 
 /** A live number: the parameters it reads, how to compute its text, and whether that is slow (> 10 ms). */
 interface Live {
@@ -69,8 +68,8 @@ const LIVE: Record<string, Live> = {
       return deg(rhoDeg(EYE, normalFromAngles([0, 0, 0], m.phiDeg, m.thetaDeg), EYE));
     },
   },
-  'coplanar-r1': { reads: [], text: () => orNone(coplanarExponentAt(1), (r) => fmt(r, 1)) },
-  'coplanar-r10': { reads: [], text: () => orNone(coplanarExponentAt(10), (r) => fmt(r, 1)) },
+  'coplanar-r1': { reads: [], text: () => orNone(coplanarExponentAt(1), (r) => fmt(r, 1)), slow: true },
+  'coplanar-r10': { reads: [], text: () => orNone(coplanarExponentAt(10), (r) => fmt(r, 1)), slow: true },
   'coplanar-worst': { reads: [], text: () => fixed(Math.abs(maxPixelError(0, 1, 4).value)) },
   // The paper's second extreme case: ρ = 90° while ν runs down to 45°, an N.H exponent of 10.
   'extreme-45': { reads: [], text: () => fixed(255 * blinnSpecular(Math.SQRT1_2, 10), 1) },
@@ -161,10 +160,15 @@ export function bindLiveNumbers(root: ParentNode, store: Store): () => void {
     }
     if (pending.size === 0) return;
     clearTimeout(timer);
-    timer = setTimeout(() => {
-      for (const { el, live } of pending) fill(el, live, store.get());
-      pending.clear();
-    }, SLOW_DELAY_MS);
+    // One slow number per task, so that none of them holds the page for longer than itself.
+    const next = () => {
+      const o = pending.values().next().value;
+      if (!o) return;
+      pending.delete(o);
+      fill(o.el, o.live, store.get());
+      timer = setTimeout(next, 0);
+    };
+    timer = setTimeout(next, SLOW_DELAY_MS);
   };
   show(store.get());
   return store.subscribe(show);

@@ -6,6 +6,7 @@
 import { parseParams } from '../state/url.ts';
 import { createStore } from '../state/store.ts';
 import { markReady, mountFigure, showMessage } from '../ui/mount.ts';
+import { keyboardScrollable } from '../ui/scrollable.ts';
 import '../styles.css';
 import './embed.css';
 
@@ -13,26 +14,18 @@ const root = document.getElementById('figure');
 if (root) {
   const { state, notes } = parseParams(location.search);
   document.documentElement.dataset.theme = state.theme;
-  root.dataset.fig = state.fig;
   const body = document.createElement('div');
   body.className = 'figure-body';
   root.append(body);
   if (notes.length > 0) showMessage(root, `Note: ${notes.join('; ')}.`, 'figure-note');
   // A frame smaller than the figure needs scrolls the figure (embed.css): then the keyboard can scroll it.
-  // Checked a frame after any size change, once the figure's own resize handling has laid it out again.
-  const scrollable = () =>
-    requestAnimationFrame(() => {
-      const scrolls = body.scrollHeight > body.clientHeight + 1 || body.scrollWidth > body.clientWidth + 1;
-      if (scrolls) body.tabIndex = 0;
-      else body.removeAttribute('tabindex');
-    });
-  const sizes = new ResizeObserver(scrollable);
-  sizes.observe(body);
+  const stopWatching = keyboardScrollable(body);
   void mountFigure(body, state.fig, createStore(state)).then((view) => {
-    for (const el of body.querySelectorAll(':scope > *, :scope > * > *')) sizes.observe(el);
-    scrollable();
     markReady(root);
     if (parent !== window) parent.postMessage({ type: 'renh:ready', fig: state.fig }, '*');
-    if (view) addEventListener('pagehide', () => view.dispose());
+    addEventListener('pagehide', () => {
+      stopWatching();
+      view?.dispose();
+    });
   });
 }

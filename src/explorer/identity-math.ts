@@ -105,9 +105,10 @@ export function rotate(v: ReadonlyVec3, axis: ReadonlyVec3, deg: number): Vec3 {
   return vec3.normalize(out, out);
 }
 
-/** Degrees per arrow-key press, and with Shift held. */
-const KEY_STEP = 5;
-const FINE_STEP = 1;
+/** Degrees per arrow-key press. */
+export const KEY_STEP = 5;
+/** Degrees per arrow-key press with Shift held. */
+export const FINE_STEP = 1;
 
 /**
  * An arrow key's rotation of a vector as seen on screen: Left/Right about the screen's vertical axis,

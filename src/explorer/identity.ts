@@ -9,7 +9,9 @@ import { fmt } from '../ui/format.ts';
 import {
   arrowRotation,
   fromView,
+  FINE_STEP,
   identityTerms,
+  KEY_STEP,
   pointOnSphere,
   rotate,
   START_VIEW,
@@ -55,7 +57,7 @@ function build(root: HTMLElement) {
         </div>
         <p class="identity-help">Drag a handle to move its vector, or drag elsewhere to turn the sphere. With the
           keyboard: focus the sphere, choose a vector (or press L, E, N) and turn it with the arrow keys
-          (5° a press, 1° with Shift).</p>
+          (${KEY_STEP}° a press, ${FINE_STEP}° with Shift).</p>
       </div>
       <div class="identity-terms">
         <table>

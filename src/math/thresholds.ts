@@ -28,7 +28,7 @@ export function coplanarExponentAt(level: number, f = 4, rMin = 1, rMax = 1000):
 /**
  * The paper's last section ("standard deviations … less than 10 for exponents of 40 and [L,E] less than
  * 120°"): the smallest [L,E] at which the standard deviation of Figure 5's surface (a grid × grid sampling
- * of φ, θ, as errorSurface) crosses `level`, scanned every 10° (for small r it first falls, then rises).
+ * of φ, θ, as errorSurface) crosses `level`, scanned every 15° (for small r it first falls, then rises).
  * Null when the scan sees no crossing.
  */
 export function leWhereStdReaches(
@@ -47,5 +47,5 @@ export function leWhereStdReaches(
     out = errorSurface({ leDeg: le, r, f, nPhi: grid, nTheta: grid, cutoff }, out);
     return surfaceStats(out.z).std - level;
   };
-  return firstCrossing(std, 0, 180, 18, 0.02);
+  return firstCrossing(std, 0, 180, 12, 0.02);
 }

@@ -1,13 +1,14 @@
 /**
- * The look shared by issue 6's Plotly figures (best factor, finite distance, physical reference): the DOM
- * of a figure and the redraw loop of a one-graph one, a two-panel layout in the style of curves.ts
- * (transparent background, the page's text and grid colours), and colours that read on both the light and
- * the dark theme.
+ * What the 2-D Plotly figures share (the small curves of curves.ts and issue 6's best factor, finite
+ * distance and physical reference): the DOM of a figure and the redraw loop of a one-graph one, a
+ * two-panel layout (transparent background, the page's text and grid colours), and colours that read on
+ * both the light and the dark theme.
  */
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView } from '../embed/figure.ts';
 import type { ParamName } from '../state/params.ts';
-import { errorMessage, showMessage } from '../ui/mount.ts';
+import { errorMessage } from '../ui/format.ts';
+import { showMessage } from '../ui/mount.ts';
 import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import './plots.css';
@@ -33,7 +34,7 @@ export interface PlotShell {
 
 /**
  * Builds a <figure> with a graph div per class of `graphs`, a polite status line and a caption, appended to
- * `root`. The graphs take their size from CSS (beyond.css), as every plot here does.
+ * `root`. The graphs take their size from CSS (plots.css, beyond.css), as every plot here does.
  */
 export function plotShell(root: HTMLElement, className: string, graphs: readonly string[] = ['']): PlotShell {
   const figure = document.createElement('figure');

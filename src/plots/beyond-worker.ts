@@ -1,4 +1,5 @@
 /** The Web Worker of issue 6's figures: runs the jobs of beyond-jobs.ts off the main thread. */
+import { errorMessage } from '../ui/format.ts';
 import { runJob, type JobAnswer, type JobRequest } from './beyond-jobs.ts';
 
 addEventListener('message', (e: MessageEvent<JobRequest>) => {
@@ -7,7 +8,7 @@ addEventListener('message', (e: MessageEvent<JobRequest>) => {
   try {
     answer = { id, ok: true, value: runJob(name, args as never) };
   } catch (err) {
-    answer = { id, ok: false, error: err instanceof Error ? err.message : String(err) };
+    answer = { id, ok: false, error: errorMessage(err) };
   }
   postMessage(answer);
 });

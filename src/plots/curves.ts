@@ -3,14 +3,13 @@
  * (eq. 5) with the paper's points and the f in use, and eq. 6's pixel error over ρ for each r of Table 2,
  * with the paper's points. Plotly 2-D scatter, updated with Plotly.react on f.
  */
-import type { Layout, PlotlyGraphDiv, Trace } from 'plotly.js/lib/core';
+import type { Layout, Trace } from 'plotly.js/lib/core';
 import type { FigureView } from '../embed/figure.ts';
 import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { fCurve, table2Curves } from './curve-data.ts';
-import { createLatestRunner } from './latest.ts';
-import { loadPlotly, plotConfig, plotColors, type PlotColors } from './plotly.ts';
-import { errorMessage, showMessage } from '../ui/mount.ts';
+import { plotShell, runPlotFigure } from './beyond-style.ts';
+import { plotColors, type PlotColors } from './plotly.ts';
 import './plots.css';
 
 /** The shared 2-D layout of the small plots. */
@@ -117,45 +116,16 @@ function table2Figure(s: Readonly<State>, colors: PlotColors): { traces: Trace[]
   };
 }
 
-/** Mounts a small plot drawn by `figure` from the state; it redraws on f and theme. */
-async function mountCurve(
+/** Mounts a small plot drawn by `figure` from the state (runPlotFigure); it redraws on f and theme. */
+function mountCurve(
   root: HTMLElement,
   store: Store,
   caption: string,
   figure: (s: Readonly<State>, colors: PlotColors) => { traces: Trace[]; layout: Layout },
 ): Promise<FigureView> {
-  const Plotly = await loadPlotly();
-  const el = document.createElement('figure');
-  el.className = 'plot-figure curve-figure';
-  const gd = document.createElement('div') as unknown as PlotlyGraphDiv;
-  gd.className = 'plot-graph';
-  const cap = document.createElement('figcaption');
-  cap.textContent = caption;
-  el.append(gd, cap);
-  root.append(el);
-  const runner = createLatestRunner(
-    async () => {
-      const { traces, layout } = figure(store.get(), plotColors(el));
-      await Plotly.react(gd, traces, layout, plotConfig());
-    },
-    (err) => {
-      Plotly.purge(gd);
-      showMessage(gd, `This plot could not be drawn: ${errorMessage(err)}`);
-      runner.dispose();
-    },
-  );
-  runner.request();
-  await runner.idle();
-  return {
-    update(_s, changed) {
-      if (changed.has('f') || changed.has('theme')) runner.request();
-    },
-    dispose() {
-      runner.dispose();
-      Plotly.purge(gd);
-      el.remove();
-    },
-  };
+  const shell = plotShell(root, 'curve-figure');
+  shell.caption.textContent = caption;
+  return runPlotFigure(shell, ['f', 'theme'], () => figure(store.get(), plotColors(shell.figure)));
 }
 
 /** fig=fcurve: the required f against ρ (eq. 5, Table 1 as a curve) with the paper's points. */

@@ -8,7 +8,8 @@
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { ParamName, State } from '../state/params.ts';
-import { errorMessage, showMessage } from '../ui/mount.ts';
+import { errorMessage } from '../ui/format.ts';
+import { showMessage } from '../ui/mount.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
 import { axis, COLORS, DRAG_PACING, panelTitle, plotShell } from './beyond-style.ts';
 import {
@@ -18,7 +19,7 @@ import {
   type FiniteSurfaceParams,
   type SweepCurve,
 } from './distance-data.ts';
-import { COLORBAR, COLORSCALE, extremeLabel, heatmapLayout } from './figure5-spec.ts';
+import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout } from './figure5-spec.ts';
 import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
@@ -138,7 +139,6 @@ function surfaceFigure(
   colors: PlotColors,
 ): { traces: Trace[]; layout: Layout } {
   const e = sf.extreme;
-  const label = extremeLabel(e);
   const base = heatmapLayout(colors);
   return {
     traces: [
@@ -153,19 +153,7 @@ function surfaceFigure(
         colorbar: COLORBAR,
         hovertemplate: 'φ = %{x:.0f}°, θ = %{y:.0f}°<br>Y = %{z:.3f} pixel levels<extra></extra>',
       },
-      {
-        type: 'scatter',
-        name: 'extreme',
-        mode: 'markers+text',
-        x: [e.phiDeg],
-        y: [e.thetaDeg],
-        text: [fmt(e.value, 2)],
-        // Clear of the plot's edges, where the extreme often lies (φ near 0° or 180°).
-        textposition: e.phiDeg < 20 ? 'top right' : e.phiDeg > 160 ? 'top left' : 'top center',
-        textfont: { size: 14, color: '#111' },
-        marker: { size: 10, color: '#111', symbol: 'diamond' },
-        hovertemplate: `${label}<extra>maxPixelErrorFinite</extra>`,
-      },
+      extremeMarker(e, 'maxPixelErrorFinite'),
     ],
     layout: {
       ...base,

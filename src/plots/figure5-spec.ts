@@ -42,13 +42,31 @@ const HOVER =
 export const COLORBAR = { title: { text: 'Y (pixel levels)', side: 'top' }, thickness: 14, len: 0.8 };
 /** In a phone's column the colour bar lies under the plot, leaving the 3-D box the whole width. */
 const COLORBAR_NARROW = {
-  title: { text: 'Y (pixel levels)', side: 'top' },
+  ...COLORBAR,
   orientation: 'h',
   thickness: 10,
   len: 0.9,
   y: -0.02,
   yanchor: 'top',
 };
+
+/** A 2-D heatmap's mark of the extreme found by `source`, its value beside it, clear of the plot's edges. */
+export function extremeMarker(e: MaxError, source: string): Trace {
+  return {
+    type: 'scatter',
+    name: 'extreme',
+    mode: 'markers+text',
+    x: [e.phiDeg],
+    y: [e.thetaDeg],
+    text: [fmt(e.value, 2)],
+    // The extreme often lies at φ near 0° or 180°.
+    textposition: e.phiDeg < 20 ? 'top right' : e.phiDeg > 160 ? 'top left' : 'top center',
+    textfont: { size: 14 },
+    marker: { size: 10, color: '#111', symbol: 'diamond' },
+    hovertemplate: `${extremeLabel(e)}<extra>${source}</extra>`,
+    showlegend: false,
+  };
+}
 
 /** The extreme's label: its value (signed) and where it lies; also the finite-eye figure's. */
 export function extremeLabel(e: Figure5Data['extreme']): string {
@@ -192,19 +210,7 @@ export function heatmapTraces(d: Figure5Data): Trace[] {
       showscale: false,
       showlegend: false,
     },
-    {
-      type: 'scatter',
-      name: 'extreme',
-      mode: 'markers+text',
-      x: [e.phiDeg],
-      y: [e.thetaDeg],
-      text: [fmt(e.value, 2)],
-      textposition: 'top center',
-      textfont: { size: 14 },
-      marker: { size: 10, color: '#111', symbol: 'diamond' },
-      hovertemplate: `${extremeLabel(e)}<extra>maxPixelError</extra>`,
-      showlegend: false,
-    },
+    extremeMarker(e, 'maxPixelError'),
     {
       type: 'scatter',
       name: 'sphere hover',

@@ -12,8 +12,8 @@ import type { ErrorSurface } from '../math/index.ts';
 import type { ParamName, State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { getHover, onHover, setHover, type HoverNormal } from '../ui/hover.ts';
-import { fmt } from '../ui/format.ts';
-import { errorMessage, showMessage } from '../ui/mount.ts';
+import { errorMessage, fmt } from '../ui/format.ts';
+import { showMessage } from '../ui/mount.ts';
 import {
   extremeLabel,
   heatmapLayout,
@@ -39,6 +39,9 @@ import {
 import './plots.css';
 
 type Kind = 'surface' | 'heatmap';
+
+/** Below this width (CSS px) Figure 5's 3-D view is laid out for a phone's column. */
+const NARROW_PX = 480;
 
 /** The settings that change what Figure 5 shows. */
 const RELEVANT: readonly ParamName[] = ['le', 'r', 'f', 'nl', 'view', 'theme'];
@@ -143,6 +146,15 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     };
   };
 
+  // A phone's column (under NARROW_PX): the colour bar below, the camera further back (figure5-spec.ts);
+  // the figure redraws when its width crosses that, as a phone turns or an embedding frame resizes.
+  const isNarrow = () => gd.clientWidth > 0 && gd.clientWidth < NARROW_PX;
+  let drawnNarrow = false;
+  const widths = new ResizeObserver(() => {
+    if (drawnKind === 'surface' && isNarrow() !== drawnNarrow) runner.request();
+  });
+  widths.observe(gd);
+
   const publish = (e: PlotlyEvent) => {
     const pt = e.points?.[0];
     const at = pt && onSurface(Number(pt.x), Number(pt.y));
@@ -160,8 +172,8 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     Plotly ??= await loadPlotly();
     // Switching views frees the other view's WebGL context at once.
     if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, gd);
-    // A phone's column (under 480 px): the colour bar below, the camera further back (figure5-spec.ts).
-    const narrow = gd.clientWidth > 0 && gd.clientWidth < 480;
+    const narrow = isNarrow();
+    drawnNarrow = narrow;
     const traces = kind === 'surface' ? surfaceTraces(d, narrow) : heatmapTraces(d);
     const layout = kind === 'surface' ? surfaceLayout(d, colors, narrow) : heatmapLayout(colors);
     gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
@@ -225,6 +237,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     dispose() {
       if (disposed) return;
       disposed = true;
+      widths.disconnect();
       runner.dispose();
       stopHover();
       if (Plotly) purgePlot(Plotly, gd);

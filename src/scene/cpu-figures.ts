@@ -109,6 +109,7 @@ export const mountSphereCpu: MountFigure = (root, store) => {
   const { canvas, ctx } = canvas2d('exact-sphere');
   const legend = errorLegend();
   const element = document.createElement('div');
+  element.className = 'exact-sphere-figure';
   element.append(canvas, legend);
   root.append(element);
   showMessage(element, NOTE, 'figure-note');

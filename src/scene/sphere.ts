@@ -44,7 +44,10 @@ export const mount: MountFigure = (root, store) => {
     legend.hidden = s.model !== 'error';
   };
   apply(store.get());
-  root.append(canvas, legend);
+  const element = document.createElement('div');
+  element.className = 'exact-sphere-figure';
+  element.append(canvas, legend);
+  root.append(element);
   view.draw();
   return Promise.resolve({
     update(s, changed) {
@@ -54,8 +57,7 @@ export const mount: MountFigure = (root, store) => {
     },
     dispose() {
       view.dispose();
-      canvas.remove();
-      legend.remove();
+      element.remove();
     },
   });
 };

@@ -7,6 +7,7 @@ import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { Store } from '../state/store.ts';
 import { createControls } from '../ui/controls.ts';
 import { fmt } from '../ui/format.ts';
+import { keyboardScrollable } from '../ui/scrollable.ts';
 import { copyText, downloadText } from './export.ts';
 import {
   table1Comparison,
@@ -102,8 +103,8 @@ function mountTable(
   toolbar.append(copy, download, status);
   const holder = document.createElement('div');
   holder.className = 'table-holder';
-  // It scrolls sideways on a narrow screen: a labelled region the keyboard can reach and scroll.
-  holder.tabIndex = 0;
+  // It scrolls sideways on a narrow screen: a labelled region the keyboard can then reach and scroll.
+  const stopWatching = keyboardScrollable(holder);
   holder.setAttribute('role', 'region');
   holder.setAttribute('aria-label', 'The table (scrolls sideways when wider than the screen)');
   const note = document.createElement('p');
@@ -148,6 +149,7 @@ function mountTable(
     },
     dispose() {
       controls?.dispose();
+      stopWatching();
       figure.remove();
     },
   };

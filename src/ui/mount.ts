@@ -6,6 +6,7 @@
 import { FIGURE_LOADERS } from '../embed/figures.ts';
 import type { FigureView } from '../embed/figure.ts';
 import { describeFigure } from './describe.ts';
+import { errorMessage } from './format.ts';
 import { FIGURES, type FigureName, type ParamName } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 
@@ -22,11 +23,6 @@ export function showMessage(el: HTMLElement, text: string, className = 'figure-m
   p.textContent = text;
   el.append(p);
   return p;
-}
-
-/** An error's message, for a figure's visible note. */
-export function errorMessage(err: unknown): string {
-  return err instanceof Error ? err.message : String(err);
 }
 
 /** Gives `el` the figure role and a text alternative (aria-label) that follows the state. */
@@ -51,11 +47,14 @@ export async function mountFigure(
     const before = store.get();
     view = await mount(el, store);
     const v = view;
-    // A figure that fails to redraw says so in its place; the other views and the URL still follow.
+    // A figure whose update throws says so in its place until an update succeeds; the other views and the
+    // URL still follow. (Figures that redraw later, through a runner, report their own failures.)
     let failure: HTMLElement | null = null;
     store.subscribe((s, changed) => {
       try {
         v.update(s, changed);
+        failure?.remove();
+        failure = null;
       } catch (err) {
         failure?.remove();
         failure = showMessage(el, `This figure could not be redrawn: ${errorMessage(err)}`);

@@ -106,6 +106,27 @@ describe('fig=surface', () => {
     await page.close();
   });
 
+  it('lays the 3-D view out again when its width crosses a phone column’s, both ways', async () => {
+    const page = await browser().context.newPage();
+    const errors = collectErrors(page);
+    await page.setViewportSize({ width: 900, height: 560 });
+    await openFigure(page, inject('baseUrl'), 'fig=surface');
+    const orientation = () =>
+      page.evaluate(() => {
+        const gd = document.querySelector('.figure5 .js-plotly-plot') as unknown as {
+          data: { colorbar?: { orientation?: string } }[];
+        };
+        return gd.data[0]?.colorbar?.orientation ?? 'v';
+      });
+    expect(await orientation()).toBe('v');
+    await page.setViewportSize({ width: 400, height: 700 });
+    await expect.poll(orientation, { timeout: 20_000 }).toBe('h');
+    await page.setViewportSize({ width: 900, height: 560 });
+    await expect.poll(orientation, { timeout: 20_000 }).toBe('v');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   it('follows le, r, f and the N·L cut-off from the URL', async () => {
     const page = await browser().context.newPage();
     const errors = collectErrors(page);

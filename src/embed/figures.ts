@@ -1,15 +1,31 @@
 /** Which module draws each figure, loaded only when that figure is asked for. */
 import type { FigureName } from '../state/params.ts';
-import { hasWebGL2 } from '../ui/webgl.ts';
+import { hasWebGL2, NO_WEBGL } from '../ui/webgl.ts';
 import type { MountFigure } from './figure.ts';
 
-/** The WebGL 2 figure, or where the browser has none its CPU drawing (scene/cpu-figures.ts). */
+/**
+ * The WebGL 2 figure, or its CPU drawing (scene/cpu-figures.ts) where the browser has no WebGL 2, or
+ * refuses this figure its context (the probe can succeed while a later context fails).
+ */
 const orCpu =
   (
     gl: () => Promise<MountFigure>,
     cpu: 'mountSphereCpu' | 'mountLabCpu' | 'mountGridCpu' | 'mountQuadricsCpu',
   ) =>
-  (): Promise<MountFigure> => (hasWebGL2() ? gl() : import('../scene/cpu-figures.ts').then((m) => m[cpu]));
+  async (): Promise<MountFigure> => {
+    const onCpu = () => import('../scene/cpu-figures.ts').then((m) => m[cpu]);
+    if (!hasWebGL2()) return onCpu();
+    const mount = await gl();
+    // The mounts throw synchronously when createRenderer does, before touching the page.
+    return async (root, store) => {
+      try {
+        return await mount(root, store);
+      } catch (err) {
+        if (!(err instanceof Error && err.message === NO_WEBGL)) throw err;
+        return (await onCpu())(root, store);
+      }
+    };
+  };
 
 /** Each figure's loader: its module's mount, imported on first use. */
 export const FIGURE_LOADERS: Record<FigureName, () => Promise<MountFigure>> = {

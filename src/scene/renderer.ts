@@ -3,11 +3,8 @@
  * conversion (the materials write 255 × the specular term as it is), black background, device pixels.
  */
 import { LinearSRGBColorSpace, NoToneMapping, WebGLRenderer } from 'three';
+import { NO_WEBGL } from '../ui/webgl.ts';
 
-/** The reason shown in a figure's place when the browser gives no WebGL 2 context. */
-const NO_WEBGL =
-  'this browser gives the page no WebGL 2 (it may be turned off), which the spheres need. ' +
-  'The rest of the page works without it.';
 
 /** A renderer on `canvas`; throws an Error with NO_WEBGL (and logs nothing) when WebGL 2 is unavailable. */
 export function createRenderer(canvas: HTMLCanvasElement, preserveDrawingBuffer = false): WebGLRenderer {

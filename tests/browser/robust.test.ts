@@ -148,6 +148,32 @@ async function read2d(page: Page, selector: string) {
   return { width, height, data: new Uint8Array(Buffer.from(b64, 'base64')) };
 }
 
+describe('a WebGL 2 context refused after the probe succeeded', () => {
+  it('the figure is drawn on the CPU instead of showing an error', async () => {
+    const page = await browser().context.newPage();
+    const errors = collectErrors(page);
+    // The probe asks without options, the renderer with its own: refuse only the renderer.
+    await page.addInitScript(() => {
+      const get = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (
+        this: HTMLCanvasElement,
+        kind: string,
+        opts?: unknown,
+      ) {
+        if (kind === 'webgl2' && opts !== undefined) return null;
+        return (get as (k: string, o?: unknown) => RenderingContext | null).call(this, kind, opts);
+      } as typeof get;
+    });
+    await openFigure(page, inject('baseUrl'), 'fig=sphere&model=nh&le=60&r=10&f=4&size=96');
+    expect(await page.textContent('#figure .figure-note')).toMatch(/no WebGL 2.*on the CPU/);
+    expect(await page.locator('#figure .figure-message').count()).toBe(0);
+    const c = { model: 'nh', le: 60, r: 10, f: 4, nl: false, size: 96 } as const;
+    expect(compare(c, await read2d(page, '#figure canvas'), 0.5 + 1e-9).share).toBe(1);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
 describe('without WebGL', () => {
   it('the three.js figures are drawn on the CPU by the math module, with a note; controls work', async () => {
     const noGl = await launch(['--disable-webgl', '--disable-3d-apis']);

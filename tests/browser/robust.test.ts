@@ -154,15 +154,14 @@ describe('a WebGL 2 context refused after the probe succeeded', () => {
     const errors = collectErrors(page);
     // The probe asks without options, the renderer with its own: refuse only the renderer.
     await page.addInitScript(() => {
-      const get = HTMLCanvasElement.prototype.getContext;
-      HTMLCanvasElement.prototype.getContext = function (
-        this: HTMLCanvasElement,
-        kind: string,
-        opts?: unknown,
-      ) {
+      const proto = HTMLCanvasElement.prototype as unknown as {
+        getContext: (this: HTMLCanvasElement, kind: string, opts?: unknown) => RenderingContext | null;
+      };
+      const get = proto.getContext;
+      proto.getContext = function (this: HTMLCanvasElement, kind: string, opts?: unknown) {
         if (kind === 'webgl2' && opts !== undefined) return null;
-        return (get as (k: string, o?: unknown) => RenderingContext | null).call(this, kind, opts);
-      } as typeof get;
+        return get.call(this, kind, opts);
+      };
     });
     await openFigure(page, inject('baseUrl'), 'fig=sphere&model=nh&le=60&r=10&f=4&size=96');
     expect(await page.textContent('#figure .figure-note')).toMatch(/no WebGL 2.*on the CPU/);

@@ -24,7 +24,7 @@ import {
 } from './figure5-spec.ts';
 import { createLatestRunner } from './latest.ts';
 import { hasWebGL } from '../ui/webgl.ts';
-import { loadPlotly, plotConfig, plotColors, purgePlot } from './plotly.ts';
+import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import {
   computeSurface,
   errorAt,
@@ -169,7 +169,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     const d = dataFor(p);
     const computeMs = performance.now() - t0;
     const colors = plotColors(figure);
-    Plotly ??= await loadPlotly();
+    Plotly = kind === 'surface' ? await loadPlotly3d() : (Plotly ?? (await loadPlotly()));
     // Switching views frees the other view's WebGL context at once.
     if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, gd);
     const narrow = isNarrow();

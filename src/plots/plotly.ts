@@ -1,16 +1,26 @@
 /**
- * Plotly for the plots, loaded lazily so the spheres draw first: the site's one bundle (plotly-bundle.ts:
- * scatter, surface, heatmap, contour). Also one shared configuration and the freeing of a graph div's
- * WebGL contexts.
+ * Plotly for the plots, loaded lazily so the spheres draw first: the site's one Plotly (plotly-bundle.ts:
+ * scatter, heatmap, contour), with the 3-D surface registered into it only when Figure 5 draws one. Also
+ * one shared configuration and the freeing of a graph div's WebGL contexts.
  */
 import type { PlotlyStatic } from 'plotly.js/lib/core';
 
-let loading: Promise<PlotlyStatic> | null = null;
+let loading: Promise<PlotlyStatic> | null = null,
+  loading3d: Promise<PlotlyStatic> | null = null;
 
-/** The Plotly bundle, imported on first use and shared by the page. */
+/** The Plotly bundle (the 2-D traces), imported on first use and shared by the page. */
 export function loadPlotly(): Promise<PlotlyStatic> {
   loading ??= import('./plotly-bundle.ts').then((m) => m.default);
   return loading;
+}
+
+/** The same Plotly with the 3-D surface trace registered too (Figure 5's 3-D view). */
+export function loadPlotly3d(): Promise<PlotlyStatic> {
+  loading3d ??= Promise.all([loadPlotly(), import('./surface-trace.ts')]).then(([P, m]) => {
+    P.register([m.default]);
+    return P;
+  });
+  return loading3d;
 }
 
 /**

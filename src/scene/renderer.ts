@@ -5,7 +5,6 @@
 import { LinearSRGBColorSpace, NoToneMapping, WebGLRenderer } from 'three';
 import { NO_WEBGL } from '../ui/webgl.ts';
 
-
 /** A renderer on `canvas`; throws an Error with NO_WEBGL (and logs nothing) when WebGL 2 is unavailable. */
 export function createRenderer(canvas: HTMLCanvasElement, preserveDrawingBuffer = false): WebGLRenderer {
   // Asked for here rather than by three.js, which logs a console error before throwing.

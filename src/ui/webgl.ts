@@ -1,7 +1,8 @@
 /** What WebGL this browser gives the page: Figure 5's surface needs WebGL 1, the sphere views WebGL 2. */
 
 /** The error a three.js figure throws when the browser refuses it a WebGL 2 context (figures.ts then draws it on the CPU). */
-export const NO_WEBGL = 'this browser gives this figure no WebGL 2 context (it may be turned off, or out of contexts)';
+export const NO_WEBGL =
+  'this browser gives this figure no WebGL 2 context (it may be turned off, or out of contexts)';
 
 const known = new Map<string, boolean>();
 

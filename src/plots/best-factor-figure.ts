@@ -166,7 +166,7 @@ function statusText(s: Readonly<State>, p: BestFactorPoint): string {
 
 /** fig=bestf: the best factor against [L,E] and the errors it leaves, with the page's state marked. */
 export const mountBestF: MountFigure = (root, store): Promise<FigureView> => {
-  const shell = plotShell(root, 'bestf-figure');
+  const shell = plotShell(root, 'bestf-figure two-panel-figure');
   shell.caption.textContent =
     'Top: the factor f* that minimises the largest |Y| over all normals (bestFactor) for r = 10, 40 and 200, ' +
     'the paper’s f = 4, and the large-r limit 4cos([L,E]/2). Bottom: the largest |Y| left with f* (solid) ' +

@@ -57,7 +57,7 @@ function showVerdict(el: HTMLElement, c: ReferenceComparison | string): void {
 
 /** fig=reference: the three lobes along two circles through H, and which of R.E and N.H is closer. */
 export const mountReference: MountFigure = (root, store): Promise<FigureView> => {
-  const shell = plotShell(root, 'reference-figure');
+  const shell = plotShell(root, 'reference-figure two-panel-figure');
   shell.caption.textContent =
     'The specular lobes over the normals N, each scaled to 1 at N = H: R.E, N.H with n = f·r, and the ' +
     'Beckmann microfacet distribution with the matching roughness α = √(2/(n + 2)). Top: along the ' +

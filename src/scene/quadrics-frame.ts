@@ -18,8 +18,8 @@ export const SHAPES = ['bottle cap', 'cylinder', 'sphere'] as const;
 const LIGHT_LE = 50;
 const LIGHT_AZ = 40;
 const MAX_WIDTH = 1000;
-/** The canvas is 2·4 + ½ cells wide and 3 tall. */
-export const COLUMNS = 2 * EXPONENTS.length + 0.5;
+/** The canvas's width in cells: the last column's left edge (columnX, with the half-cell gap) plus one. */
+export const COLUMNS = columnX(MODELS.length * EXPONENTS.length - 1) + 1;
 
 /** Figure 3's half vector H in view space (E = +z), for its light. */
 export function figure3Half(): Vec3 {
@@ -60,7 +60,7 @@ export function createQuadricsFrame(canvas: HTMLCanvasElement): QuadricsFrame {
   const heads = Array.from({ length: columns }, (_, k) => {
     const h = document.createElement('div');
     h.className = `quadrics-head quadrics-panel-${Math.floor(k / EXPONENTS.length)}`;
-    h.style.gridColumn = String(2 + k + (k >= EXPONENTS.length ? 1 : 0));
+    h.style.gridColumn = String(2 + k + Math.floor(k / EXPONENTS.length)); // the gap's own grid column
     return h;
   });
   const rows = document.createElement('div');

@@ -1,7 +1,7 @@
 /**
  * A scroll box the keyboard can reach: tabindex 0 while its content overflows it, none otherwise (so a
- * box that fits adds no tab stop), re-checked a frame after it or its content (two levels down) resizes,
- * once the content's own resize handling has laid it out again.
+ * box that fits adds no tab stop). Re-checked, once per animation frame at most, after the box resizes or
+ * anything inside it changes (a plot laying itself out again changes only deep descendants' styles).
  */
 
 /** Keeps `el` keyboard-focusable exactly while it scrolls; returns the function that stops watching. */
@@ -16,17 +16,19 @@ export function keyboardScrollable(el: HTMLElement): () => void {
   const request = () => {
     if (!frame) frame = requestAnimationFrame(check);
   };
-  const sizes = new ResizeObserver(request);
-  const watch = () => {
-    for (const e of [el, ...el.querySelectorAll<HTMLElement>(':scope > *, :scope > * > *')]) sizes.observe(e);
-    request();
-  };
-  const children = new MutationObserver(watch);
-  children.observe(el, { childList: true });
-  watch();
+  const size = new ResizeObserver(request);
+  size.observe(el);
+  const content = new MutationObserver(request);
+  content.observe(el, {
+    childList: true,
+    subtree: true,
+    attributes: true,
+    attributeFilter: ['style', 'class', 'width', 'height'],
+  });
+  request();
   return () => {
     cancelAnimationFrame(frame);
-    sizes.disconnect();
-    children.disconnect();
+    size.disconnect();
+    content.disconnect();
   };
 }

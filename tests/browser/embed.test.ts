@@ -142,14 +142,19 @@ describe('every figure in a docs author’s frame', () => {
       expect(big.over, 'overflow in the snippet’s frame').toBeLessThanOrEqual(1);
       expect(big.docOver).toBeLessThanOrEqual(0);
       // A small frame: figures that scale still fit; the others scroll, and the keyboard can scroll them.
+      // (Polled: a figure that lays itself out again for the new width settles within a few frames.)
       await page.setViewportSize({ width: 360, height: 320 });
-      await page.waitForTimeout(500);
-      const small = await fit(page);
-      expect(small.docOver).toBeLessThanOrEqual(0);
-      if (small.over > 1) {
-        expect(small.overflowY).toBe('auto');
-        expect(small.tabIndex).toBe(0);
-      }
+      await expect
+        .poll(
+          async () => {
+            const small = await fit(page);
+            return (
+              small.docOver <= 0 && (small.over <= 1 || (small.overflowY === 'auto' && small.tabIndex === 0))
+            );
+          },
+          { timeout: 15_000 },
+        )
+        .toBe(true);
       expect(errors).toEqual([]);
       await page.close();
     },

@@ -167,7 +167,8 @@ export function surfaceLayout(d: Figure5Data, colors: PlotColors, narrow = false
     scene: {
       xaxis: angleAxis('φ (°)', colors),
       yaxis: angleAxis('θ (°)', colors),
-      zaxis: { title: { text: 'Y (pixel levels)' }, gridcolor: colors.grid },
+      // In a phone's column the colour bar below names the units, and the long z title would be cut off.
+      zaxis: { title: { text: narrow ? 'Y' : 'Y (pixel levels)' }, gridcolor: colors.grid },
       aspectmode: 'manual',
       aspectratio: { x: 1, y: 1, z: 0.6 },
       camera: { eye: { x: 1.3 * back, y: -1.3 * back, z: 0.8 * back } },

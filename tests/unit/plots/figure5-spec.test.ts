@@ -90,6 +90,9 @@ describe('layouts', () => {
     type Bar = { colorbar: { orientation?: string } };
     expect((surfaceTraces(data, true)[0] as Bar).colorbar.orientation).toBe('h');
     expect((surfaceTraces(data)[0] as Bar).colorbar.orientation).toBeUndefined();
+    // …which then names the units, so the z axis keeps only "Y".
+    type Z = { scene: { zaxis: { title: { text: string } } } };
+    expect((surfaceLayout(data, colors, true) as Z).scene.zaxis.title.text).toBe('Y');
   });
 
   it('draws the same z as a heatmap with contours in 2-D', () => {

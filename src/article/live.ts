@@ -33,9 +33,21 @@ interface Live {
   slow?: boolean;
 }
 
-/** Slow numbers wait until the state has been still this long (at load too), so neither the first figure
- * nor a dragged slider waits for them. */
+/** Slow numbers wait until the state has been still this long (at load too), then run one at a time when
+ * the page is idle (at the latest IDLE_TIMEOUT_MS later), so neither the figures nor a dragged slider
+ * waits for them. */
 const SLOW_DELAY_MS = 200;
+const IDLE_TIMEOUT_MS = 2000;
+
+/** requestIdleCallback, or the next task where a browser has none (Safari). */
+const whenIdle = (fn: () => void): (() => void) => {
+  if (typeof requestIdleCallback === 'function') {
+    const id = requestIdleCallback(fn, { timeout: IDLE_TIMEOUT_MS });
+    return () => cancelIdleCallback(id);
+  }
+  const id = setTimeout(fn, 0);
+  return () => clearTimeout(id);
+};
 
 const fixed = (v: number, digits = 2) => fmt(v, digits);
 const deg = (v: number) => `${fmt(v, 1)}°`;
@@ -150,7 +162,8 @@ export function bindLiveNumbers(root: ParentNode, store: Store): () => void {
       el.title = errorMessage(err);
     }
   };
-  let timer: ReturnType<typeof setTimeout> | undefined;
+  let timer: ReturnType<typeof setTimeout> | undefined,
+    cancelIdle = () => {};
   const pending = new Set<(typeof outputs)[number]>();
   const show = (s: Readonly<State>, changed?: ReadonlySet<ParamName>) => {
     const due = outputs.filter(({ live }) => !changed || live.reads.some((n) => changed.has(n)));
@@ -160,15 +173,16 @@ export function bindLiveNumbers(root: ParentNode, store: Store): () => void {
     }
     if (pending.size === 0) return;
     clearTimeout(timer);
-    // One slow number per task, so that none of them holds the page for longer than itself.
+    cancelIdle();
+    // One slow number per idle period, so that none of them holds the page for longer than itself.
     const next = () => {
       const o = pending.values().next().value;
       if (!o) return;
       pending.delete(o);
       fill(o.el, o.live, store.get());
-      timer = setTimeout(next, 0);
+      cancelIdle = whenIdle(next);
     };
-    timer = setTimeout(next, SLOW_DELAY_MS);
+    timer = setTimeout(() => (cancelIdle = whenIdle(next)), SLOW_DELAY_MS);
   };
   show(store.get());
   return store.subscribe(show);

@@ -1,9 +1,9 @@
 /**
  * `npm run bench`: timings of the math module, printed side by side with a C -O3 baseline compiled and
- * run in the same run (tests/bench/surface.c), then the browser benchmarks (grid.ts, surface-latency.ts,
- * site.ts; `npm run bench -- --node-only` skips them). Not a test (vitest never runs it): it prints figures and
- * PASS/FAIL lines, then exits 1 if any line FAILed so that a human notices. Budget lines compare medians;
- * the C comparison compares best against best.
+ * run in the same run (tests/bench/surface.c), the npm package's sizes (package.ts), then the browser
+ * benchmarks (grid.ts, surface-latency.ts, site.ts; `npm run bench -- --node-only` skips them). Not a test
+ * (vitest never runs it): it prints figures and PASS/FAIL lines, then exits 1 if any line FAILed so that a
+ * human notices. Budget lines compare medians; the C comparison compares best against best.
  */
 import { spawnSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -12,6 +12,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { errorSurface, table3, type SurfaceOptions } from '../../src/math/index.ts';
 import { benchGrid } from './grid.ts';
+import { benchPackage } from './package.ts';
 import { benchSite } from './site.ts';
 import { benchSurfaceLatency } from './surface-latency.ts';
 
@@ -125,7 +126,11 @@ console.log(
 );
 verdict(s.median < 5, `errorSurface 181x181 under 5 ms: median ${ms(s.median)}`);
 
-// 4. In headless Chromium (skipped with --node-only): Figure 2's frame time beside MeshPhongMaterial,
+// 4. The npm package's sizes: tarball, installed, ES module gzip, requiredF alone after tree-shaking.
+console.log('\nthe npm package (npm pack, installed into a fresh project):');
+verdict(await benchPackage(), 'the package within its size goals');
+
+// 5. In headless Chromium (skipped with --node-only): Figure 2's frame time beside MeshPhongMaterial,
 //    a control change to Figure 5 redrawn, and the article's load.
 if (!process.argv.includes('--node-only')) {
   const browserBenches = [

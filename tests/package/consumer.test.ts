@@ -158,7 +158,15 @@ describe('the packed package', () => {
       unknown
     >;
     expect(manifest.license).toBe('MIT');
-    expect(manifest.sideEffects).toBe(false);
+    // The site's own sources keep their side effects (Vite reads this field for them too); no file the
+    // package ships is among them, so a bundler may drop any module of the package that it does not use.
+    const withEffects = manifest.sideEffects as string[];
+    expect(withEffects.length).toBeGreaterThan(0);
+    for (const pattern of withEffects) {
+      expect(pattern).toMatch(/^\.\/[\w/-]+\/\*\*$/);
+      const under = pattern.slice(2, -2);
+      expect(packed.files.filter((file) => file.startsWith(under))).toEqual([]);
+    }
     expect(manifest.dependencies).toBeUndefined();
   });
 

@@ -42,13 +42,17 @@ export interface Installed {
   packageDir: string;
 }
 
-/** Runs npm with `args` in `cwd`, returning its standard output (its scripts' output goes to stderr). */
+/**
+ * Runs npm with `args` in `cwd`, returning its standard output (its scripts' output goes to stderr), in
+ * this environment less the npm_* variables of an npm that runs us (`npm run -s` would silence `--json`).
+ */
 function npm(cwd: string, args: string[], env: NodeJS.ProcessEnv = {}): string {
+  const outer = Object.entries(process.env).filter(([key]) => !key.toLowerCase().startsWith('npm_'));
   return execFileSync(NPM, args, {
     cwd,
     encoding: 'utf8',
     stdio: ['ignore', 'pipe', 'pipe'],
-    env: { ...process.env, ...env },
+    env: { ...Object.fromEntries(outer), ...env },
   });
 }
 

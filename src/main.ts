@@ -8,17 +8,27 @@ import './styles.css';
 import { renderEmbedDocs } from './article/embed-docs.ts';
 import { bindLiveNumbers } from './article/live.ts';
 import { bindScrubs } from './article/scrub.ts';
+import { figureRow, isFigureName } from './figures/registry.ts';
 import { defaultState, type ParamName } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
-import { mountAll, showMessage } from './ui/mount.ts';
+import { showMessage } from './ui/message.ts';
+import { mountAll } from './ui/mount.ts';
 
 /** The shared controls beside the article (fig, size and model belong to single embedded figures). */
 const CONTROL_PARAMS: ParamName[] = ['le', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist', 'theme'];
 
-/** What the page's URL holds: the shared settings and those of its figures' own controls. */
-const PAGE_PARAMS: ParamName[] = [...CONTROL_PARAMS, 'az', 'lobe', 'view'];
+/** What the page's URL holds: the shared settings and whatever the page's figures follow (their registry rows). */
+function pageParams(): ParamName[] {
+  const names = new Set<ParamName>(CONTROL_PARAMS);
+  for (const el of document.querySelectorAll<HTMLElement>('[data-figure]')) {
+    const fig = el.dataset.figure ?? '';
+    if (isFigureName(fig)) for (const n of figureRow(fig).follows) names.add(n);
+  }
+  return [...names];
+}
+const PAGE_PARAMS = pageParams();
 
 const { state, notes } = parseParams(location.search, defaultState(), PAGE_PARAMS);
 const store = createStore(state);

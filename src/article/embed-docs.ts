@@ -2,8 +2,8 @@
  * The embedding guide: for each figure, an iframe snippet and the URL parameters it takes, with their
  * defaults and ranges read from the parameter table (so the guide cannot drift from what the URL accepts).
  */
-import { FIGURE_FRAMES, FIGURE_PARAMS, FIGURE_TITLES } from '../embed/catalog.ts';
-import { FIGURES, PARAMS, type Param, type ParamName } from '../state/params.ts';
+import { figureRows } from '../figures/registry.ts';
+import { PARAMS, type Param, type ParamName } from '../state/params.ts';
 
 /** A parameter's accepted values, as the URL parser enforces them. */
 function accepted(p: Param): string {
@@ -21,16 +21,16 @@ function written(p: Param): string {
 /** Renders the guide into `host`, with snippets pointing at this page's own embed.html. */
 export function renderEmbedDocs(host: HTMLElement): void {
   const base = new URL('embed.html', location.href).href;
-  const items = FIGURES.map((fig) => {
-    const names: ParamName[] = [...FIGURE_PARAMS[fig], 'theme'];
+  const items = figureRows().map(({ name: fig, row: { title, follows, frame } }) => {
+    const names: ParamName[] = [...follows, 'theme'];
     const query = new URLSearchParams({ fig });
-    const { width, height } = FIGURE_FRAMES[fig];
+    const { width, height } = frame;
     const snippet = `<iframe src="${base}?${query.toString()}" title="${fig} figure" width="${width}" height="${height}" style="border:0" loading="lazy"></iframe>`;
     const section = document.createElement('details');
     const summary = document.createElement('summary');
     const tag = document.createElement('code');
     tag.textContent = `fig=${fig}`;
-    summary.append(tag, ` — ${FIGURE_TITLES[fig]}`);
+    summary.append(tag, ` — ${title}`);
     const pre = document.createElement('pre');
     const code = document.createElement('code');
     code.textContent = snippet;

@@ -5,7 +5,8 @@
  */
 import { parseParams } from '../state/url.ts';
 import { createStore } from '../state/store.ts';
-import { markReady, mountFigure, showMessage } from '../ui/mount.ts';
+import { markReady, showMessage } from '../ui/message.ts';
+import { mountFigure } from '../ui/mount.ts';
 import { keyboardScrollable } from '../ui/scrollable.ts';
 import '../styles.css';
 import './embed.css';

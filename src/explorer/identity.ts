@@ -4,7 +4,7 @@
  * their sum, and both sides of eq. 11 for M = [L|E|N], all computed by the math module. The vectors are the
  * figure's own (not in the URL); it starts from the paper's frame. SVG, drawn on demand: no WebGL needed.
  */
-import type { FigureView, MountFigure } from '../embed/figure.ts';
+import type { FigureView, MountFigure } from '../figures/contract.ts';
 import { fmt } from '../ui/format.ts';
 import {
   arrowRotation,

@@ -5,9 +5,9 @@
  * in a worker; only the marker of the page's [L,E] and r follows the state.
  */
 import type { Trace } from 'plotly.js/lib/core';
-import type { FigureView, MountFigure } from '../embed/figure.ts';
+import type { FigureView, MountFigure } from '../figures/contract.ts';
 import { F_RANGE } from '../math/index.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { State } from '../state/params.ts';
 import {
   bestFactorAt,
   BEST_F_RS,
@@ -20,7 +20,6 @@ import { axis, COLORS, plotShell, runPlotFigure, twoPanelLayout } from './beyond
 import { plotColors, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
 
-const RELEVANT: readonly ParamName[] = ['le', 'r', 'theme'];
 const LIMIT = limitCurve();
 /** The curves nearly coincide past r = 40, so each r also has its own marker. */
 const SYMBOLS = ['circle', 'square', 'triangle-up'];
@@ -173,7 +172,7 @@ export const mountBestF: MountFigure = (root, store): Promise<FigureView> => {
     'and with f = 4 (dashed), and the limit’s. Diamonds: the page’s [L,E] and r. At [L,E] = 180° every f ' +
     'ties (Y = 255 at the grazing normal).';
   shell.status.textContent = 'Computing the curves…';
-  return runPlotFigure(shell, RELEVANT, async () => {
+  return runPlotFigure(shell, async () => {
     const all = await loadCurves();
     const s = store.get(),
       colors = plotColors(shell.figure);

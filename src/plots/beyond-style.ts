@@ -5,10 +5,9 @@
  * both the light and the dark theme.
  */
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
-import type { FigureView } from '../embed/figure.ts';
-import type { ParamName } from '../state/params.ts';
+import type { FigureView } from '../figures/contract.ts';
 import { errorMessage } from '../ui/format.ts';
-import { showMessage } from '../ui/mount.ts';
+import { showMessage } from '../ui/message.ts';
 import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import './plots.css';
@@ -53,10 +52,9 @@ export function plotShell(root: HTMLElement, className: string, graphs: readonly
   return { figure, graphs: gds, status, caption };
 }
 
-/** Draws `figure()` in the shell's one graph, and again (paced) whenever a setting in `relevant` changes. */
+/** Draws `figure()` in the shell's one graph, and again (paced) on every update. */
 export async function runPlotFigure(
   shell: PlotShell,
-  relevant: readonly ParamName[],
   figure: () => Promise<{ traces: Trace[]; layout: Layout }> | { traces: Trace[]; layout: Layout },
 ): Promise<FigureView> {
   const gd = shell.graphs[0] as HTMLElement;
@@ -83,8 +81,8 @@ export async function runPlotFigure(
   runner.request();
   await runner.idle();
   return {
-    update(_s, changed) {
-      if (relevant.some((n) => changed.has(n))) runner.request();
+    update() {
+      runner.request();
     },
     dispose() {
       runner.dispose();

@@ -4,7 +4,7 @@
  * with the paper's points. Plotly 2-D scatter, updated with Plotly.react on f.
  */
 import type { Layout, Trace } from 'plotly.js/lib/core';
-import type { FigureView } from '../embed/figure.ts';
+import type { FigureView } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { fCurve, table2Curves } from './curve-data.ts';
@@ -116,7 +116,7 @@ function table2Figure(s: Readonly<State>, colors: PlotColors): { traces: Trace[]
   };
 }
 
-/** Mounts a small plot drawn by `figure` from the state (runPlotFigure); it redraws on f and theme. */
+/** Mounts a small plot drawn by `figure` from the state (runPlotFigure). */
 function mountCurve(
   root: HTMLElement,
   store: Store,
@@ -125,7 +125,7 @@ function mountCurve(
 ): Promise<FigureView> {
   const shell = plotShell(root, 'curve-figure');
   shell.caption.textContent = caption;
-  return runPlotFigure(shell, ['f', 'theme'], () => figure(store.get(), plotColors(shell.figure)));
+  return runPlotFigure(shell, () => figure(store.get(), plotColors(shell.figure)));
 }
 
 /** fig=fcurve: the required f against ρ (eq. 5, Table 1 as a curve) with the paper's points. */

@@ -6,10 +6,10 @@
  * 0.1 s to several seconds) and coalesced by the latest-state runner: a stale sweep is cancelled.
  */
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
-import type { FigureView, MountFigure } from '../embed/figure.ts';
+import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { ParamName, State } from '../state/params.ts';
 import { errorMessage } from '../ui/format.ts';
-import { showMessage } from '../ui/mount.ts';
+import { showMessage } from '../ui/message.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
 import { axis, COLORS, DRAG_PACING, panelTitle, plotShell } from './beyond-style.ts';
 import {
@@ -24,9 +24,8 @@ import { createLatestRunner } from './latest.ts';
 import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
 
-/** Settings that change the sweeps, and every setting that changes what the figure draws. */
+/** The settings that change the sweeps (the others change only what is drawn over them). */
 const SWEEP_PARAMS: readonly ParamName[] = ['le', 'r', 'f', 'nl'];
-const DRAW_PARAMS: readonly ParamName[] = [...SWEEP_PARAMS, 'eyeDist', 'light', 'lightDist', 'theme'];
 
 /** The two sweeps; they nearly coincide (Y is symmetric in L and E), so the eye's is wide and pale under the light's. */
 const VARY = {
@@ -241,10 +240,8 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
   await Promise.all([sweepRunner.idle(), surfaceRunner.idle()]);
   return {
     update(_s, changed) {
-      const has = (names: readonly ParamName[]) => names.some((n) => changed.has(n));
       // A sweep of stale settings is stopped; the runner then starts one of the newest.
-      if (has(SWEEP_PARAMS) && sweeping) sweeps.cancel();
-      if (!has(DRAW_PARAMS)) return;
+      if (sweeping && SWEEP_PARAMS.some((n) => changed.has(n))) sweeps.cancel();
       sweepRunner.request();
       surfaces.cancel();
       surfaceRunner.request();

@@ -7,13 +7,13 @@
  * the next frame took (for tests and the benchmark).
  */
 import type { PlotlyEvent, PlotlyGraphDiv, PlotlyStatic } from 'plotly.js/lib/core';
-import type { FigureView, MountFigure } from '../embed/figure.ts';
+import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { ErrorSurface } from '../math/index.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { getHover, onHover, setHover, type HoverNormal } from '../ui/hover.ts';
 import { errorMessage, fmt } from '../ui/format.ts';
-import { showMessage } from '../ui/mount.ts';
+import { showMessage } from '../ui/message.ts';
 import {
   extremeLabel,
   heatmapLayout,
@@ -42,9 +42,6 @@ type Kind = 'surface' | 'heatmap';
 
 /** Below this width (CSS px) Figure 5's 3-D view is laid out for a phone's column. */
 const NARROW_PX = 480;
-
-/** The settings that change what Figure 5 shows. */
-const RELEVANT: readonly ParamName[] = ['le', 'r', 'f', 'nl', 'view', 'theme'];
 
 /**
  * A surface redraw costs a few hundred ms of main-thread time on software WebGL (Plotly's GL work cannot
@@ -231,8 +228,8 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
   await runner.idle();
   let disposed = false;
   return {
-    update(_s, changed) {
-      if (!disposed && RELEVANT.some((n) => changed.has(n))) runner.request();
+    update() {
+      if (!disposed) runner.request();
     },
     dispose() {
       if (disposed) return;
@@ -247,7 +244,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
 }
 
 /** fig=surface: Figure 5 as a 3-D surface (or the heatmap when view=heatmap or without WebGL). */
-export const mountSurface: MountFigure = (root, store) => mount(root, store);
+export const mountFigure5: MountFigure = (root, store) => mount(root, store);
 
 /** fig=heatmap: Figure 5 as a 2-D heatmap with contours. */
 export const mountHeatmap: MountFigure = (root, store) => mount(root, store, 'heatmap');

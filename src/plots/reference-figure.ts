@@ -5,15 +5,13 @@
  * and compareToReference's measure of which is closer over the whole hemisphere.
  */
 import type { Trace } from 'plotly.js/lib/core';
-import type { FigureView, MountFigure } from '../embed/figure.ts';
+import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { ReferenceComparison } from '../math/index.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { State } from '../state/params.ts';
 import { axis, COLORS, plotShell, runPlotFigure, twoPanelLayout } from './beyond-style.ts';
 import { plotColors, type PlotColors } from './plotly.ts';
 import { comparison, lobeProfile, type LobeProfile } from './reference-data.ts';
 import { fmt } from '../ui/format.ts';
-
-const RELEVANT: readonly ParamName[] = ['le', 'r', 'f', 'theme'];
 
 /** The three lobes of one profile; panel 1 carries the legend. */
 function profileTraces(p: LobeProfile, panel: 1 | 2, colors: PlotColors): Trace[] {
@@ -64,7 +62,7 @@ export const mountReference: MountFigure = (root, store): Promise<FigureView> =>
     'meridian through H, across the plane of L and E, where R.E’s lobe is wider. Bottom: in the plane of ' +
     'L and E. Eye and light at infinity, no N·L cut-off; the ratio compares the whole hemisphere ' +
     '(compareToReference).';
-  return runPlotFigure(shell, RELEVANT, () => {
+  return runPlotFigure(shell, () => {
     const s: Readonly<State> = store.get(),
       colors = plotColors(shell.figure);
     const meridian = lobeProfile('meridian', s.le, s.r, s.f),

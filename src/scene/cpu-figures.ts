@@ -4,23 +4,17 @@
  * lighting as their WebGL versions, into 2-D canvases that redraw when a setting they show changes. Still
  * images: no dragging or hovering, and the lab shows the paper's three models only; a note says so.
  */
-import type { FigureView, MountFigure } from '../embed/figure.ts';
+import type { FigureView, MountFigure } from '../figures/contract.ts';
 import { EYE } from '../math/index.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { State } from '../state/params.ts';
 import { createControls } from '../ui/controls.ts';
-import { showMessage } from '../ui/mount.ts';
+import { showMessage } from '../ui/message.ts';
 import { rasteriseNormals, shadeNormals, type NormalImage } from './cpu-mesh.ts';
 import { drawSphere, specularColour, type CpuModel } from './cpu-sphere.ts';
 import { cellLighting, GRID_CELLS, GRID_LE } from './grid-cells.ts';
 import { createGridFrame } from './grid-frame.ts';
 import { errorLegend } from './legend.ts';
-import {
-  exactSphereLighting,
-  eyeDistance,
-  LIGHTING_PARAMS,
-  SPHERE_PARAMS,
-  sphereLighting,
-} from './lighting.ts';
+import { exactSphereLighting, eyeDistance, sphereLighting } from './lighting.ts';
 import { LOBE_PANELS, panelTitle } from './lobes.ts';
 import {
   columnLighting,
@@ -67,16 +61,11 @@ function putSphere(
 let scratch: ImageData | null = null;
 
 /**
- * A view that draws now, then again (on the next frame, merged) when one of `used` changes or, with
+ * A view that draws now, then again (on the next frame, merged) on an update or, with
  * `fitTo`, when that element's width changes (the lab, Figure 2 and Figure 3 size themselves to it, as
  * their WebGL versions do); dispose removes `el` and stops watching.
  */
-function cpuView(
-  el: HTMLElement,
-  used: readonly ParamName[],
-  draw: () => void,
-  fitTo?: HTMLElement,
-): FigureView {
+function cpuView(el: HTMLElement, draw: () => void, fitTo?: HTMLElement): FigureView {
   let frame = 0,
     width = fitTo?.clientWidth;
   const redraw = () => {
@@ -93,8 +82,8 @@ function cpuView(
   if (fitTo) resizer.observe(fitTo);
   redraw();
   return {
-    update(_s, changed) {
-      if (used.some((n) => changed.has(n))) request();
+    update() {
+      request();
     },
     dispose() {
       resizer.disconnect();
@@ -105,7 +94,7 @@ function cpuView(
 }
 
 /** fig=sphere on the CPU: the exact sphere at the paper's pixel scale, as sphere.ts draws it. */
-export const mountSphereCpu: MountFigure = (root, store) => {
+export const mountSphereWithoutWebGL: MountFigure = (root, store) => {
   const { canvas, ctx } = canvas2d('exact-sphere');
   const legend = errorLegend();
   const element = document.createElement('div');
@@ -114,7 +103,7 @@ export const mountSphereCpu: MountFigure = (root, store) => {
   root.append(element);
   showMessage(element, NOTE, 'figure-note');
   return Promise.resolve(
-    cpuView(element, SPHERE_PARAMS, () => {
+    cpuView(element, () => {
       const s = store.get();
       sizeCanvas(canvas, s.size, s.size);
       canvas.style.width = `${s.size}px`;
@@ -125,7 +114,7 @@ export const mountSphereCpu: MountFigure = (root, store) => {
 };
 
 /** The lab on the CPU: R.E | N.H | signed error for the page's light and eye, with the light's azimuth control. */
-export const mountLabCpu: MountFigure = (root, store) => {
+export const mountLabWithoutWebGL: MountFigure = (root, store) => {
   const { canvas, ctx } = canvas2d('lab-canvas');
   const element = document.createElement('div');
   element.className = 'lab';
@@ -148,7 +137,6 @@ export const mountLabCpu: MountFigure = (root, store) => {
   showMessage(element, NOTE, 'figure-note');
   const view = cpuView(
     element,
-    LIGHTING_PARAMS,
     () => {
       const s: Readonly<State> = store.get();
       const cell = Math.max(96, Math.min(200, Math.floor((root.clientWidth || 600) / 3)));
@@ -172,7 +160,7 @@ export const mountLabCpu: MountFigure = (root, store) => {
 };
 
 /** Figure 2 on the CPU: the 25 spheres of grid-cells.ts, N·L cut-off on, r from the state. */
-export const mountGridCpu: MountFigure = (root, store) => {
+export const mountGridWithoutWebGL: MountFigure = (root, store) => {
   const { canvas, ctx } = canvas2d('grid-canvas');
   const frame = createGridFrame(canvas, store);
   const element = document.createElement('div');
@@ -182,7 +170,6 @@ export const mountGridCpu: MountFigure = (root, store) => {
   return Promise.resolve(
     cpuView(
       element,
-      ['r'],
       () => {
         const s = store.get();
         const side = frame.fitSide(root),
@@ -199,7 +186,7 @@ export const mountGridCpu: MountFigure = (root, store) => {
 };
 
 /** Figure 3 on the CPU: each shape rasterised once per cell size, then shaded for each column's model and exponent. */
-export const mountQuadricsCpu: MountFigure = async (root, store) => {
+export const mountQuadricsWithoutWebGL: MountFigure = async (root, store) => {
   // three.js for the shapes' geometry only (nothing of it draws here).
   const meshes = (await import('./quadrics-shapes.ts')).createQuadricMeshes();
   const arrays = meshes.map((m) => {
@@ -218,7 +205,6 @@ export const mountQuadricsCpu: MountFigure = async (root, store) => {
   let rasters: { cell: number; images: NormalImage[] } | null = null;
   return cpuView(
     element,
-    ['f'],
     () => {
       const s = store.get();
       const cell = frame.fitCell(root);

@@ -4,8 +4,8 @@
  * restored, a test hook, and a dispose that frees the GPU objects the figure lists.
  */
 import type { BufferGeometry, Material, WebGLRenderer } from 'three';
-import type { FigureView } from '../embed/figure.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { FigureView } from '../figures/contract.ts';
+import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { exposeForTests, type DebugHandle } from './debug.ts';
 import { beginFrame, createRenderer } from './renderer.ts';
@@ -88,14 +88,13 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
 
 /**
  * The end of a resizable figure's mount (Figure 2, Figure 3): applies the state, sizes the canvas and draws
- * now; then redraws when `root` resizes (`resize` returns whether the size changed) or a setting in `used`
- * changes, and stops watching the size on dispose.
+ * now; then redraws when `root` resizes (`resize` returns whether the size changed) or on an update, and
+ * stops watching the size on dispose.
  */
 export function runResizableView(
   view: GlView,
   root: HTMLElement,
   store: Store,
-  used: readonly ParamName[],
   apply: (s: Readonly<State>) => void,
   resize: () => boolean,
 ): Promise<FigureView> {
@@ -108,8 +107,8 @@ export function runResizableView(
   resize();
   view.draw();
   return Promise.resolve({
-    update(s, changed) {
-      if (view.disposed || !used.some((n) => changed.has(n))) return;
+    update(s) {
+      if (view.disposed) return;
       apply(s);
       view.request();
     },

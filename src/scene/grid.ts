@@ -4,7 +4,7 @@
  * button sets it). The test hook also drives the benchmark: the same cells with MeshPhongMaterial.
  */
 import { Mesh, OrthographicCamera, Scene, SphereGeometry, type WebGLRenderer } from 'three';
-import type { MountFigure } from '../embed/figure.ts';
+import type { MountFigure } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import { createMeshMaterial } from '../shaders/mesh-material.ts';
 import { setSpecular } from '../shaders/specular-uniforms.ts';
@@ -23,7 +23,7 @@ export interface GridBenchHook {
 }
 
 /** Mounts Figure 2 into `root`; resolves once its first frame is drawn. */
-export const mount: MountFigure = (root, store) => {
+export const mountGrid: MountFigure = (root, store) => {
   const canvas = document.createElement('canvas');
   canvas.className = 'grid-canvas';
   const geometry = new SphereGeometry(1, 64, 32);
@@ -89,5 +89,5 @@ export const mount: MountFigure = (root, store) => {
     frame.setSide(side);
     return true;
   };
-  return runResizableView(view, root, store, ['r'], apply, resize);
+  return runResizableView(view, root, store, apply, resize);
 };

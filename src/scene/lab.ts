@@ -9,8 +9,8 @@
  */
 import { Camera, Mesh, Scene } from 'three';
 import { acosDeg, DEG, fromPaperFrame, normalFromAngles, vec3 } from '../math/index.ts';
-import type { MountFigure } from '../embed/figure.ts';
-import { PARAMS, type ParamName, type State } from '../state/params.ts';
+import type { MountFigure } from '../figures/contract.ts';
+import { PARAMS, type State } from '../state/params.ts';
 import { createSphereMaterial, createViewportTriangle } from '../shaders/sphere-material.ts';
 import { setModel, setSpecular, type Model } from '../shaders/specular-uniforms.ts';
 import { createControls } from '../ui/controls.ts';
@@ -18,7 +18,7 @@ import { onHover, setHover, type HoverNormal } from '../ui/hover.ts';
 import { createGlView } from './gl-view.ts';
 import { createReadout, labValues, readoutRows } from './lab-readout.ts';
 import { errorLegend } from './legend.ts';
-import { azimuthBasis, eyeDistance, LIGHTING_PARAMS, sphereLighting } from './lighting.ts';
+import { azimuthBasis, eyeDistance, sphereLighting } from './lighting.ts';
 import {
   isDifference,
   LOBE_PANELS,
@@ -37,8 +37,6 @@ type Slot = 0 | 1 | 2;
 const SLOTS: readonly Slot[] = [0, 1, 2];
 /** One value per sphere. */
 const perSlot = <T>(make: (k: Slot) => T): [T, T, T] => [make(0), make(1), make(2)];
-/** The settings the lab follows. */
-const USED: readonly ParamName[] = [...LIGHTING_PARAMS, 'lobe'];
 const MAX_WIDTH = 960;
 
 /** The sphere material's model for a panel; three.js's own sphere leaves its slot's material idle. */
@@ -51,7 +49,7 @@ function stepped(name: 'le' | 'az', v: number): number {
 }
 
 /** Mounts the lab into `root`; resolves once its first frame is drawn. */
-export const mount: MountFigure = (root, store) => {
+export const mountLab: MountFigure = (root, store) => {
   const canvas = document.createElement('canvas');
   canvas.className = 'lab-canvas';
   const geometry = createViewportTriangle();
@@ -268,8 +266,8 @@ export const mount: MountFigure = (root, store) => {
   resize();
   view.draw();
   return Promise.resolve({
-    update(s, changed) {
-      if (view.disposed || !USED.some((n) => changed.has(n))) return;
+    update(s) {
+      if (view.disposed) return;
       if (s.lobe !== lobe) applyLobe(s.lobe);
       apply(s);
       showHovered(s);

@@ -11,7 +11,7 @@ import {
   type FrameBasis,
   type Vec3,
 } from '../math/index.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { State } from '../state/params.ts';
 import type { SpecularSettings } from '../shaders/specular-uniforms.ts';
 
 /** The paper frame's axes for azimuth az: x = [cos az, −sin az, 0], y = [sin az, cos az, 0], z = E. */
@@ -31,22 +31,11 @@ export function halfDirection(leDeg: number, azDeg: number): Vec3 {
   return fromPaperFrame([0, 0, 0], azimuthBasis(azDeg), halfVectorInFrame([0, 0, 0], leDeg));
 }
 
-/** The settings that matter to the lighting of a sphere view (the lab's, and its CPU drawing's). */
-export const LIGHTING_PARAMS = [
-  'le',
-  'az',
-  'r',
-  'f',
-  'nl',
-  'eye',
-  'eyeDist',
-  'light',
-  'lightDist',
-] as const satisfies readonly ParamName[];
-export type LightingState = Pick<State, (typeof LIGHTING_PARAMS)[number]>;
-
-/** The settings the exact sphere (fig=sphere) follows, in WebGL and on the CPU. */
-export const SPHERE_PARAMS: readonly ParamName[] = ['model', 'le', 'r', 'f', 'nl', 'size'];
+/** The settings that light a sphere view (the lab's, and its CPU drawing's). */
+export type LightingState = Pick<
+  State,
+  'le' | 'az' | 'r' | 'f' | 'nl' | 'eye' | 'eyeDist' | 'light' | 'lightDist'
+>;
 
 /** The eye distance the sphere material and picking use: 0 for the eye at infinity. */
 export function eyeDistance(s: Pick<State, 'eye' | 'eyeDist'>): number {

@@ -4,7 +4,7 @@
  * The paper does not give its light: ours is fixed at [L,E] = 50° from the upper left, N·L cut-off on.
  */
 import { OrthographicCamera, Scene, type Mesh } from 'three';
-import type { MountFigure } from '../embed/figure.ts';
+import type { MountFigure } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import { createMeshMaterial } from '../shaders/mesh-material.ts';
 import { setSpecular } from '../shaders/specular-uniforms.ts';
@@ -22,7 +22,7 @@ import { createQuadricMeshes } from './quadrics-shapes.ts';
 import './scene.css';
 
 /** Mounts Figure 3 into `root`; resolves once its first frame is drawn. */
-export const mount: MountFigure = (root, store) => {
+export const mountQuadrics: MountFigure = (root, store) => {
   const canvas = document.createElement('canvas');
   canvas.className = 'quadrics-canvas';
   const meshes = createQuadricMeshes();
@@ -68,5 +68,5 @@ export const mount: MountFigure = (root, store) => {
     frame.setCell(cell);
     return true;
   };
-  return runResizableView(view, root, store, ['f'], apply, resize);
+  return runResizableView(view, root, store, apply, resize);
 };

@@ -4,17 +4,17 @@
  * each pixel is R = G = B = 255 × the specular term, with L = [−sin le, 0, cos le] (Figure 5's frame).
  */
 import { Camera, Mesh, Scene } from 'three';
-import type { MountFigure } from '../embed/figure.ts';
+import type { MountFigure } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import { createSphereMaterial, createViewportTriangle } from '../shaders/sphere-material.ts';
 import { setModel, setSpecular } from '../shaders/specular-uniforms.ts';
 import { createGlView } from './gl-view.ts';
 import { errorLegend } from './legend.ts';
-import { exactSphereLighting, SPHERE_PARAMS } from './lighting.ts';
+import { exactSphereLighting } from './lighting.ts';
 import './scene.css';
 
 /** Mounts the exact sphere into `root`; resolves once its first frame is drawn. */
-export const mount: MountFigure = (root, store) => {
+export const mountSphere: MountFigure = (root, store) => {
   const canvas = document.createElement('canvas');
   canvas.className = 'exact-sphere';
   const geometry = createViewportTriangle();
@@ -50,8 +50,8 @@ export const mount: MountFigure = (root, store) => {
   root.append(element);
   view.draw();
   return Promise.resolve({
-    update(s, changed) {
-      if (view.disposed || !SPHERE_PARAMS.some((n) => changed.has(n))) return;
+    update(s) {
+      if (view.disposed) return;
       apply(s);
       view.request();
     },

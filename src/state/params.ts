@@ -2,6 +2,7 @@
  * The one parameter table: name, default, range, step and unit of every setting. The controls, the URL
  * and the views all read it; nothing else holds a default or a range.
  */
+import { FIGURE_NAMES } from '../figures/registry.ts';
 
 /** A number setting: clamped to [min, max], snapped to `step` by the controls (not by the URL). */
 export interface NumberParam {
@@ -31,26 +32,6 @@ export interface ChoiceParam<T extends string = string> {
 }
 
 export type Param = NumberParam | BooleanParam | ChoiceParam;
-
-/** Every figure `fig=` can name, in the article's order. */
-export const FIGURES = [
-  'lab',
-  'sphere',
-  'grid',
-  'quadrics',
-  'surface',
-  'heatmap',
-  'table1',
-  'table2',
-  'table3',
-  'fcurve',
-  'table2curve',
-  'bestf',
-  'distance',
-  'reference',
-  'identity',
-] as const;
-export type FigureName = (typeof FIGURES)[number];
 
 /** Every setting, with Figure 5's defaults: [L,E] = 90°, r = 10, f = 4, no N·L cut-off. */
 export const PARAMS = {
@@ -90,7 +71,7 @@ export const PARAMS = {
   },
   theme: { kind: 'choice', label: 'theme', default: 'auto', choices: ['auto', 'light', 'dark'] },
   view: { kind: 'choice', label: 'Figure 5 view', default: 'surface', choices: ['surface', 'heatmap'] },
-  fig: { kind: 'choice', label: 'figure', default: 'sphere', choices: FIGURES },
+  fig: { kind: 'choice', label: 'figure', default: 'sphere', choices: FIGURE_NAMES },
 } as const satisfies Record<string, Param>;
 
 export type ParamName = keyof typeof PARAMS;

@@ -3,7 +3,7 @@
  * printed value and the difference, Table 3's with where its extreme lies; Tables 2 and 3 follow f
  * (Table 3 has its own f control, bound to the page's one store). Each can be copied or downloaded as CSV.
  */
-import type { FigureView, MountFigure } from '../embed/figure.ts';
+import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { Store } from '../state/store.ts';
 import { createControls } from '../ui/controls.ts';
 import { fmt } from '../ui/format.ts';

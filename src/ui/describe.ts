@@ -5,18 +5,18 @@
  */
 import { maxPixelError } from '../math/index.ts';
 import { fmt } from './format.ts';
-import { FIGURE_PARAMS, FIGURE_TITLES } from '../embed/catalog.ts';
-import { PARAMS, type FigureName, type State } from '../state/params.ts';
+import { figureRow, type FigureName } from '../figures/registry.ts';
+import { PARAMS, type State } from '../state/params.ts';
 
 /** The figure's text alternative for a state. */
 export function describeFigure(name: FigureName, s: Readonly<State>): string {
-  const reads = FIGURE_PARAMS[name];
+  const { title, follows: reads } = figureRow(name);
   const settings = reads.map((n) => {
     const p = PARAMS[n],
       v = s[n];
     return `${p.label} ${typeof v === 'boolean' ? (v ? 'on' : 'off') : `${v}${p.kind === 'number' ? p.unit : ''}`}`;
   });
-  let text = `${FIGURE_TITLES[name]}.`;
+  let text = `${title}.`;
   if (settings.length > 0) text += ` Settings: ${settings.join(', ')}.`;
   if (reads.includes('le') && reads.includes('r')) {
     // A figure that does not read f (bestf) compares with the paper's f = 4; one that reads the N·L

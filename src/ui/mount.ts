@@ -1,29 +1,15 @@
 /**
  * Mounts figures into a page: each element with data-figure="NAME" gets that figure, loaded when it
- * first scrolls near the viewport, then kept in step with the store. The element gets data-ready="true"
- * and a `ready` event once drawn, or a clear message in its place if it cannot be drawn.
+ * first scrolls near the viewport, then kept in step with the store through the parameters its registry
+ * row follows. The element gets data-ready="true" once drawn, or a clear message in its place.
  */
-import { FIGURE_LOADERS } from '../embed/figures.ts';
-import type { FigureView } from '../embed/figure.ts';
+import type { FigureView } from '../figures/contract.ts';
+import { figureRow, isFigureName, type FigureName } from '../figures/registry.ts';
+import type { ParamName, State } from '../state/params.ts';
+import type { Store } from '../state/store.ts';
 import { describeFigure } from './describe.ts';
 import { errorMessage } from './format.ts';
-import { FIGURES, type FigureName, type ParamName } from '../state/params.ts';
-import type { Store } from '../state/store.ts';
-
-/** Marks a figure element ready: the attribute and the event that pages and tests wait for. */
-export function markReady(el: HTMLElement): void {
-  el.dataset.ready = 'true';
-  el.dispatchEvent(new CustomEvent('ready', { bubbles: true }));
-}
-
-/** A visible message inside `el`. */
-export function showMessage(el: HTMLElement, text: string, className = 'figure-message'): HTMLElement {
-  const p = document.createElement('p');
-  p.className = className;
-  p.textContent = text;
-  el.append(p);
-  return p;
-}
+import { markReady, showMessage } from './message.ts';
 
 /** Gives `el` the figure role and a text alternative (aria-label) that follows the state. */
 function describe(el: HTMLElement, name: FigureName, store: Store): void {
@@ -33,37 +19,54 @@ function describe(el: HTMLElement, name: FigureName, store: Store): void {
   store.subscribe(show);
 }
 
+/** The names in `changed` that a figure following `follows` (and the theme) sees. */
+function seen(follows: ReadonlySet<ParamName>, changed: Iterable<ParamName>): Set<ParamName> {
+  return new Set([...changed].filter((n) => follows.has(n)));
+}
+
+/**
+ * Keeps `view` in step with the store: it hears of a change only to a parameter it follows. A figure whose
+ * update throws says so in its place until an update succeeds; the other views and the URL still follow.
+ */
+function follow(el: HTMLElement, view: FigureView, follows: ReadonlySet<ParamName>, store: Store): void {
+  let failure: HTMLElement | null = null;
+  const update = (s: Readonly<State>, changed: Iterable<ParamName>) => {
+    const names = seen(follows, changed);
+    if (names.size === 0) return;
+    try {
+      view.update(s, names);
+      failure?.remove();
+      failure = null;
+    } catch (err) {
+      failure?.remove();
+      failure = showMessage(el, `This figure could not be redrawn: ${errorMessage(err)}`);
+    }
+  };
+  return void store.subscribe(update);
+}
+
 /** Draws figure `name` into `el` and subscribes it to the store; resolves with the view, or null. */
 export async function mountFigure(
   el: HTMLElement,
   name: FigureName,
   store: Store,
 ): Promise<FigureView | null> {
-  const load = FIGURE_LOADERS[name];
+  const row = figureRow(name);
+  const follows = new Set<ParamName>([...row.follows, 'theme']);
   let view: FigureView | null = null;
   describe(el, name, store);
   try {
-    const mount = await load();
+    const mount = await row.load();
     const before = store.get();
     view = await mount(el, store);
-    const v = view;
-    // A figure whose update throws says so in its place until an update succeeds; the other views and the
-    // URL still follow. (Figures that redraw later, through a runner, report their own failures.)
-    let failure: HTMLElement | null = null;
-    store.subscribe((s, changed) => {
-      try {
-        v.update(s, changed);
-        failure?.remove();
-        failure = null;
-      } catch (err) {
-        failure?.remove();
-        failure = showMessage(el, `This figure could not be redrawn: ${errorMessage(err)}`);
-      }
-    });
+    follow(el, view, follows, store);
     // Settings changed while the figure was being drawn (a slow first draw) reach it now.
     const now = store.get();
-    const missed = new Set((Object.keys(now) as ParamName[]).filter((k) => now[k] !== before[k]));
-    if (missed.size > 0) v.update(now, missed);
+    const missed = seen(
+      follows,
+      (Object.keys(now) as ParamName[]).filter((k) => now[k] !== before[k]),
+    );
+    if (missed.size > 0) view.update(now, missed);
   } catch (err) {
     showMessage(el, `This figure could not be drawn: ${errorMessage(err)}`);
   }
@@ -75,9 +78,9 @@ export async function mountFigure(
 export function mountAll(root: ParentNode, store: Store): void {
   const pending = new Map<Element, FigureName>();
   for (const el of root.querySelectorAll<HTMLElement>('[data-figure]')) {
-    const name = el.dataset.figure as FigureName;
-    if ((FIGURES as readonly string[]).includes(name)) pending.set(el, name);
-    else showMessage(el, `Unknown figure "${el.dataset.figure ?? ''}".`);
+    const name = el.dataset.figure ?? '';
+    if (isFigureName(name)) pending.set(el, name);
+    else showMessage(el, `Unknown figure "${name}".`);
   }
   const io = new IntersectionObserver(
     (entries) => {

@@ -3,8 +3,7 @@
  * nothing but the figure's parameters (clamped or defaulted, with a visible note), never the page.
  */
 import { describe, expect, inject, it } from 'vitest';
-import { FIGURE_FRAMES } from '../../src/embed/catalog.ts';
-import { FIGURES } from '../../src/state/params.ts';
+import { FIGURE_NAMES, figureRow } from '../../src/figures/registry.ts';
 import { collectErrors, openFigure, useBrowser } from './browser.ts';
 
 const browser = useBrowser();
@@ -125,12 +124,12 @@ describe('every figure in a docs author’s frame', () => {
       };
     });
 
-  it.each(FIGURES)(
+  it.each(FIGURE_NAMES)(
     'fig=%s fills the frame of its snippet without scrolling, and in a small one scrolls rather than hide',
     async (fig) => {
       const page = await browser().context.newPage();
       const errors = collectErrors(page);
-      await page.setViewportSize(FIGURE_FRAMES[fig]);
+      await page.setViewportSize(figureRow(fig).frame);
       await openFigure(page, inject('baseUrl'), `fig=${fig}`);
       await page.waitForTimeout(200);
       // Plotly's toolbar keeps zoom, reset and download only: no share button (it needs a chart server).

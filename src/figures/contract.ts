@@ -1,8 +1,11 @@
-/** The contract between the embed entry (and the article) and each figure module. */
+/** The contract between the pages that show figures (the article, the embed page) and each figure's module. */
 import type { ParamName, State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 
-/** A drawn figure: it redraws from the state on `update`, and frees everything it holds on `dispose`. */
+/**
+ * A drawn figure: it redraws from the state on `update` (called only when a parameter its registry row
+ * follows, or the theme, changed), and frees everything it holds on `dispose`.
+ */
 export interface FigureView {
   update(state: Readonly<State>, changed: ReadonlySet<ParamName>): void;
   dispose(): void;

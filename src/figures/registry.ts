@@ -6,6 +6,9 @@
 import type { ParamName } from '../state/params.ts';
 import { hasWebGL2, NO_WEBGL } from '../ui/webgl.ts';
 import type { MountFigure } from './contract.ts';
+import { FIGURE_NAMES, type FigureName } from './names.ts';
+
+export { FIGURE_NAMES, isFigureName, type FigureName } from './names.ts';
 
 /** One figure (keyed by its `fig=` value and `data-figure` attribute): what it shows, what it follows, how big a frame it needs, its code. */
 export interface FigureRow {
@@ -40,28 +43,6 @@ const orCpu = (gl: () => Promise<MountFigure>, cpu: CpuMount) => async (): Promi
     }
   };
 };
-
-/** Every figure's name (the `fig=` values), in the article's order. */
-export const FIGURE_NAMES = [
-  'lab',
-  'sphere',
-  'grid',
-  'quadrics',
-  'surface',
-  'heatmap',
-  'table1',
-  'table2',
-  'table3',
-  'fcurve',
-  'table2curve',
-  'bestf',
-  'distance',
-  'reference',
-  'identity',
-] as const;
-
-/** A figure's name. */
-export type FigureName = (typeof FIGURE_NAMES)[number];
 
 /** One row per figure. */
 export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
@@ -165,11 +146,6 @@ export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
     load: () => import('../explorer/identity.ts').then((m) => m.mountIdentity),
   },
 };
-
-/** Whether `name` is a figure's name. */
-export function isFigureName(name: string): name is FigureName {
-  return (FIGURE_NAMES as readonly string[]).includes(name);
-}
 
 /** The registry row of figure `name`. */
 export function figureRow(name: FigureName): FigureRow {

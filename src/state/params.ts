@@ -2,7 +2,7 @@
  * The one parameter table: name, default, range, step and unit of every setting. The controls, the URL
  * and the views all read it; nothing else holds a default or a range.
  */
-import { FIGURE_NAMES } from '../figures/registry.ts';
+import { FIGURE_NAMES } from '../figures/names.ts';
 
 /** A number setting: clamped to [min, max], snapped to `step` by the controls (not by the URL). */
 export interface NumberParam {

@@ -1,7 +1,7 @@
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
-import { articleHtml } from './build/article-html.ts';
-import { plotlySource } from './build/plotly-source.ts';
+import { articleHtml } from './vite-plugins/article-html.ts';
+import { plotlySource } from './vite-plugins/plotly-source.ts';
 
 export default defineConfig({
   base: './',

@@ -17,7 +17,17 @@ import { showMessage } from './ui/message.ts';
 import { mountAll } from './ui/mount.ts';
 
 /** The shared controls beside the article (fig, size and model belong to single embedded figures). */
-const CONTROL_PARAMS: ParamName[] = ['le', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist', 'theme'];
+const CONTROL_PARAMS: ParamName[] = [
+  'le',
+  'r',
+  'f',
+  'cutoff',
+  'eye',
+  'eyeDist',
+  'light',
+  'lightDist',
+  'theme',
+];
 
 /** What the page's URL holds: the shared settings and whatever the page's figures follow (their registry rows). */
 function pageParams(): ParamName[] {

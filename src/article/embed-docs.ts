@@ -3,7 +3,7 @@
  * defaults and ranges read from the parameter table (so the guide cannot drift from what the URL accepts).
  */
 import { figureRows } from '../figures/registry.ts';
-import { PARAMS, type Param, type ParamName } from '../state/params.ts';
+import { PARAMS, urlKey, type Param, type ParamName } from '../state/params.ts';
 
 /** A parameter's accepted values, as the URL parser enforces them. */
 function accepted(p: Param): string {
@@ -49,7 +49,7 @@ export function renderEmbedDocs(host: HTMLElement): void {
     for (const name of names) {
       const p = PARAMS[name];
       const row = body.insertRow();
-      for (const t of [name, p.label, written(p), accepted(p)]) row.insertCell().textContent = t;
+      for (const t of [urlKey(name), p.label, written(p), accepted(p)]) row.insertCell().textContent = t;
     }
     section.append(summary, pre, table);
     return section;

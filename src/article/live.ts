@@ -113,8 +113,8 @@ const LIVE: Record<string, Live> = {
     text: (s) => fixed(compareToReference({ leDeg: s.le, r: s.r, f: s.f }).ratio, 1),
     slow: true,
   },
-  'surface-mean': { reads: ['le', 'r', 'f', 'nl'], text: (s) => fixed(stats(s).mean, 3), slow: true },
-  'surface-std': { reads: ['le', 'r', 'f', 'nl'], text: (s) => fixed(stats(s).std, 2), slow: true },
+  'surface-mean': { reads: ['le', 'r', 'f', 'cutoff'], text: (s) => fixed(stats(s).mean, 3), slow: true },
+  'surface-std': { reads: ['le', 'r', 'f', 'cutoff'], text: (s) => fixed(stats(s).std, 2), slow: true },
 };
 
 let bestKey = '';
@@ -133,11 +133,11 @@ let statsKey = '';
 let statsValue = { mean: 0, std: 0 };
 /** Mean and standard deviation of Figure 5's surface on a 181 × 181 grid, cached per state. */
 function stats(s: Readonly<State>): { mean: number; std: number } {
-  const key = `${s.le}|${s.r}|${s.f}|${s.nl}`;
+  const key = `${s.le}|${s.r}|${s.f}|${s.cutoff}`;
   if (key !== statsKey) {
     statsKey = key;
     statsValue = surfaceStats(
-      errorSurface({ leDeg: s.le, r: s.r, f: s.f, nPhi: 181, nTheta: 181, cutoff: s.nl }).z,
+      errorSurface({ leDeg: s.le, r: s.r, f: s.f, nPhi: 181, nTheta: 181, cutoff: s.cutoff }).z,
     );
   }
   return statsValue;

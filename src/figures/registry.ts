@@ -49,13 +49,13 @@ export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
   lab: {
     title:
       'Sphere lab: unit spheres shaded with the R.E model, the N.H model and their signed difference, or (lab lobes) with energy-normalised lobes, three.js’s MeshPhongMaterial and Cook–Torrance',
-    follows: ['le', 'az', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist', 'lobe'],
+    follows: ['le', 'az', 'r', 'f', 'cutoff', 'eye', 'eyeDist', 'light', 'lightDist', 'lobe'],
     frame: { width: 640, height: 600 },
     load: orCpu(() => import('../scene/lab.ts').then((m) => m.mountLab), 'mountLabWithoutWebGL'),
   },
   sphere: {
     title: 'A unit sphere seen from +z, shaded with one specular model at the paper’s pixel scale',
-    follows: ['model', 'le', 'r', 'f', 'nl', 'size'],
+    follows: ['model', 'le', 'r', 'f', 'cutoff', 'size'],
     frame: { width: 300, height: 300 },
     load: orCpu(() => import('../scene/sphere.ts').then((m) => m.mountSphere), 'mountSphereWithoutWebGL'),
   },
@@ -77,13 +77,13 @@ export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
   },
   surface: {
     title: 'Figure 5: the signed pixel error Y = 255((R·E)^r − (N·H)^fr) over the normal angles φ and θ',
-    follows: ['le', 'r', 'f', 'nl', 'view'],
+    follows: ['le', 'r', 'f', 'cutoff', 'view'],
     frame: { width: 640, height: 480 },
     load: () => import('../plots/figure5.ts').then((m) => m.mountFigure5),
   },
   heatmap: {
     title: 'Figure 5 as a heat map: the signed pixel error over the normal angles φ and θ',
-    follows: ['le', 'r', 'f', 'nl'],
+    follows: ['le', 'r', 'f', 'cutoff'],
     frame: { width: 640, height: 480 },
     load: () => import('../plots/figure5.ts').then((m) => m.mountHeatmap),
   },
@@ -127,7 +127,7 @@ export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
   distance: {
     title:
       'The largest pixel error against the distance of the eye or of a point light, and the error surface with the eye at a finite distance',
-    follows: ['le', 'r', 'f', 'nl', 'eyeDist', 'light', 'lightDist'],
+    follows: ['le', 'r', 'f', 'cutoff', 'eyeDist', 'light', 'lightDist'],
     frame: { width: 640, height: 800 },
     load: () => import('../plots/distance-figure.ts').then((m) => m.mountDistance),
   },

@@ -16,7 +16,8 @@ import {
   type BestFactorPoint,
 } from './best-factor-data.ts';
 import { createCompute } from './beyond-compute.ts';
-import { axis, COLORS, plotShell, runPlotFigure, twoPanelLayout } from './beyond-style.ts';
+import { axis, COLORS, twoPanelLayout } from './plot-layout.ts';
+import { plotShell, runPlotFigure } from './plot-shell.ts';
 import { plotColors, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
 

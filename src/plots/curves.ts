@@ -8,7 +8,7 @@ import type { FigureView } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { fCurve, table2Curves } from './curve-data.ts';
-import { plotShell, runPlotFigure } from './beyond-style.ts';
+import { plotShell, runPlotFigure } from './plot-shell.ts';
 import { plotColors, type PlotColors } from './plotly.ts';
 import './plots.css';
 

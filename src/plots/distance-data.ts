@@ -20,7 +20,7 @@ export interface SweepParams {
   le: number;
   r: number;
   f: number;
-  nl: boolean;
+  cutoff: boolean;
   vary: 'eye' | 'light';
 }
 
@@ -37,7 +37,14 @@ export interface SweepCurve {
 
 /** Issue 6: maxErrorAgainstDistance over SWEEP for one scene, magnitudes beside the signed extremes. */
 export function distanceSweep(p: SweepParams): SweepCurve {
-  const s = maxErrorAgainstDistance({ leDeg: p.le, r: p.r, f: p.f, cutoff: p.nl, vary: p.vary, ...SWEEP });
+  const s = maxErrorAgainstDistance({
+    leDeg: p.le,
+    r: p.r,
+    f: p.f,
+    cutoff: p.cutoff,
+    vary: p.vary,
+    ...SWEEP,
+  });
   return {
     vary: p.vary,
     d: Array.from(s.d),
@@ -54,7 +61,7 @@ export interface FiniteSurfaceParams {
   le: number;
   r: number;
   f: number;
-  nl: boolean;
+  cutoff: boolean;
   eyeDist: number;
   lightDist: number;
 }
@@ -65,7 +72,7 @@ export function finiteParams(s: Readonly<State>): FiniteSurfaceParams {
     le: s.le,
     r: s.r,
     f: s.f,
-    nl: s.nl,
+    cutoff: s.cutoff,
     eyeDist: s.eyeDist,
     lightDist: s.light === 'point' ? s.lightDist : Infinity,
   };
@@ -81,7 +88,7 @@ export interface FiniteSurface {
 
 /** Issue 6: errorSurfaceFinite on Figure 5's 1° grid and maxPixelErrorFinite, for one finite scene. */
 export function finiteSurface(p: FiniteSurfaceParams): FiniteSurface {
-  const o = { leDeg: p.le, r: p.r, f: p.f, cutoff: p.nl, eyeDist: p.eyeDist, lightDist: p.lightDist };
+  const o = { leDeg: p.le, r: p.r, f: p.f, cutoff: p.cutoff, eyeDist: p.eyeDist, lightDist: p.lightDist };
   return {
     ...surfaceArrays(errorSurfaceFinite({ ...o, nPhi: GRID, nTheta: GRID })),
     extreme: maxPixelErrorFinite(o),

@@ -3,7 +3,7 @@
  * about 5 units raises the error): the largest |Y| against the distance d of the eye, and of a point light,
  * from the sphere's centre (log axis, 1.5 to 50), with the value at infinity; and below it Figure 5's error
  * surface with the eye at the page's eye distance. Both are computed in workers (a sweep takes from
- * 0.1 s to several seconds) and coalesced by the latest-state runner: a stale sweep is cancelled.
+ * 0.1 s to several seconds) and coalesced by the redraw runner: a stale sweep is cancelled.
  */
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../figures/contract.ts';
@@ -11,7 +11,8 @@ import type { ParamName, State } from '../state/params.ts';
 import { errorMessage } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
-import { axis, COLORS, DRAG_PACING, panelTitle, plotShell } from './beyond-style.ts';
+import { axis, COLORS, panelTitle } from './plot-layout.ts';
+import { DRAG_PACING, plotShell } from './plot-shell.ts';
 import {
   finiteParams,
   SWEEP,
@@ -19,13 +20,13 @@ import {
   type FiniteSurfaceParams,
   type SweepCurve,
 } from './distance-data.ts';
-import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout } from './figure5-spec.ts';
-import { createLatestRunner } from './latest.ts';
+import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout } from './figure5-traces.ts';
+import { createRedrawRunner } from './redraw-runner.ts';
 import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
 
 /** The settings that change the sweeps (the others change only what is drawn over them). */
-const SWEEP_PARAMS: readonly ParamName[] = ['le', 'r', 'f', 'nl'];
+const SWEEP_PARAMS: readonly ParamName[] = ['le', 'r', 'f', 'cutoff'];
 
 /** The two sweeps; they nearly coincide (Y is symmetric in L and E), so the eye's is wide and pale under the light's. */
 const VARY = {
@@ -189,7 +190,7 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     const P = await load();
     const s: Readonly<State> = store.get(),
       p = finiteParams(s);
-    const key = `${p.le}|${p.r}|${p.f}|${p.nl}`;
+    const key = `${p.le}|${p.r}|${p.f}|${p.cutoff}`;
     const react = () => {
       const { traces, layout } = sweepFigure(curves, p, plotColors(shell.figure));
       return P.react(sweepGd, traces, layout, plotConfig());
@@ -201,7 +202,9 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
       try {
         for (const vary of ['eye', 'light'] as const) {
           shell.status.textContent = `Computing the largest error at ${SWEEP.count} distances (${VARY[vary].name})…`;
-          curves.push(await sweeps.run('distanceSweep', { le: p.le, r: p.r, f: p.f, nl: p.nl, vary }));
+          curves.push(
+            await sweeps.run('distanceSweep', { le: p.le, r: p.r, f: p.f, cutoff: p.cutoff, vary }),
+          );
           await react();
         }
       } finally {
@@ -233,8 +236,8 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     shell.status.textContent = '';
     showMessage(shell.graphs[0] as HTMLElement, `This figure could not be drawn: ${errorMessage(err)}`);
   };
-  const sweepRunner = createLatestRunner(drawSweep, onError, DRAG_PACING);
-  const surfaceRunner = createLatestRunner(drawSurface, onError, DRAG_PACING);
+  const sweepRunner = createRedrawRunner(drawSweep, onError, DRAG_PACING);
+  const surfaceRunner = createRedrawRunner(drawSurface, onError, DRAG_PACING);
   sweepRunner.request();
   surfaceRunner.request();
   await Promise.all([sweepRunner.idle(), surfaceRunner.idle()]);

@@ -21,8 +21,8 @@ import {
   surfaceLayout,
   surfaceTraces,
   type Figure5Data,
-} from './figure5-spec.ts';
-import { createLatestRunner } from './latest.ts';
+} from './figure5-traces.ts';
+import { createRedrawRunner } from './redraw-runner.ts';
 import { hasWebGL } from '../ui/webgl.ts';
 import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import {
@@ -57,7 +57,7 @@ function nextFrame(): Promise<void> {
 
 /** Figure 5's settings from the page state. */
 function surfaceParams(s: Readonly<State>): SurfaceParams {
-  return { le: s.le, r: s.r, f: s.f, nl: s.nl };
+  return { le: s.le, r: s.r, f: s.f, cutoff: s.cutoff };
 }
 
 /** The readout line for a hovered normal: φ, θ, N, ρ, ν and Y from the math module. */
@@ -76,7 +76,7 @@ function captionText(p: SurfaceParams, extreme: Figure5Data['extreme']): string 
   return (
     `Figure 5. Pixel errors Y = 255((R·E)^r − (N·H)^(f·r)) over the normals N(φ, θ), for ` +
     `[L,E] = ${p.le}°, r = ${p.r}, f = ${p.f} (n = ${fmt(p.f * p.r, 2)}), ` +
-    `${p.nl ? 'with' : 'no'} N·L ≤ 0 cut-off. Blue: N.H brighter; red: R.E brighter. ` +
+    `${p.cutoff ? 'with' : 'no'} N·L ≤ 0 cut-off. Blue: N.H brighter; red: R.E brighter. ` +
     `The marked extreme (maxPixelError): ${extremeLabel(extreme)}.`
   );
 }
@@ -122,7 +122,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
 
   /** The traces' numbers for `p`, recomputed only when a setting they depend on changed. */
   const dataFor = (p: SurfaceParams): Figure5Data => {
-    const key = `${p.le}|${p.r}|${p.f}|${p.nl}`;
+    const key = `${p.le}|${p.r}|${p.f}|${p.cutoff}`;
     if (arrays?.key !== key) {
       surface = computeSurface(p, surface);
       arrays = { key, ...surfaceArrays(surface) };
@@ -143,7 +143,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     };
   };
 
-  // A phone's column (under NARROW_PX): the colour bar below, the camera further back (figure5-spec.ts);
+  // A phone's column (under NARROW_PX): the colour bar below, the camera further back (figure5-traces.ts);
   // the figure redraws when its width crosses that, as a phone turns or an embedding frame resizes.
   const isNarrow = () => gd.clientWidth > 0 && gd.clientWidth < NARROW_PX;
   let drawnNarrow = false;
@@ -194,7 +194,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     );
   };
 
-  const runner = createLatestRunner(
+  const runner = createRedrawRunner(
     draw,
     (err) => {
       if (failed) return;

@@ -25,12 +25,12 @@ export interface SurfaceParams {
   le: number;
   r: number;
   f: number;
-  nl: boolean;
+  cutoff: boolean;
 }
 
 /** Figure 5 (section "Pixel Errors When N Is Not Coplanar"): errorSurface on the GRID × GRID grid. */
 export function computeSurface(p: SurfaceParams, out?: ErrorSurface): ErrorSurface {
-  return errorSurface({ leDeg: p.le, r: p.r, f: p.f, nPhi: GRID, nTheta: GRID, cutoff: p.nl }, out);
+  return errorSurface({ leDeg: p.le, r: p.r, f: p.f, nPhi: GRID, nTheta: GRID, cutoff: p.cutoff }, out);
 }
 
 /** The surface as Plotly's arrays: x = φ, y = θ in degrees, z[j][i] = Y at (x[i], y[j]) (Figure 5). */
@@ -67,10 +67,10 @@ export function normalInfo(phiDeg: number, thetaDeg: number, leDeg: number): Nor
   return { n, rhoDeg: acosDeg(re), nuDeg: acosDeg(nh), nl: vec3.dot(n, L), re, nh };
 }
 
-/** Figure 5's Y = 255((R·E)^r − (N·H)^{fr}) at one normal, with the N·L cut-off when `nl` is set. */
+/** Figure 5's Y = 255((R·E)^r − (N·H)^{fr}) at one normal, with the N·L cut-off when `cutoff` is set. */
 export function errorAt(phiDeg: number, thetaDeg: number, p: SurfaceParams): number {
   const i = normalInfo(phiDeg, thetaDeg, p.le);
-  return pixelError(i.re, i.nh, p.r, p.f, i.nl, p.nl);
+  return pixelError(i.re, i.nh, p.r, p.f, i.nl, p.cutoff);
 }
 
 /**
@@ -101,7 +101,7 @@ export function transpose<T>(rows: readonly (readonly T[])[]): T[][] {
 
 /** The extreme of the surface drawn: Table 3's entry, over the normals the N·L cut-off (if on) leaves. */
 export function surfaceExtreme(p: SurfaceParams): MaxError {
-  return maxPixelError(p.le, p.r, p.f, p.nl);
+  return maxPixelError(p.le, p.r, p.f, p.cutoff);
 }
 
 /** A hovered (φ, θ) that lies in the paper's range [0°, 180°]², or null (off the surface). */

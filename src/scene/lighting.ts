@@ -34,7 +34,7 @@ export function halfDirection(leDeg: number, azDeg: number): Vec3 {
 /** The settings that light a sphere view (the lab's, and its CPU drawing's). */
 export type LightingState = Pick<
   State,
-  'le' | 'az' | 'r' | 'f' | 'nl' | 'eye' | 'eyeDist' | 'light' | 'lightDist'
+  'le' | 'az' | 'r' | 'f' | 'cutoff' | 'eye' | 'eyeDist' | 'light' | 'lightDist'
 >;
 
 /** The eye distance the sphere material and picking use: 0 for the eye at infinity. */
@@ -53,7 +53,7 @@ export function sphereLighting(s: LightingState): SpecularSettings {
     constantHalf: !pointLight && s.eye === 'inf',
     r: s.r,
     f: s.f,
-    cutoff: s.nl,
+    cutoff: s.cutoff,
   };
 }
 

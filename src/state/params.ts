@@ -4,8 +4,13 @@
  */
 import { FIGURE_NAMES } from '../figures/names.ts';
 
+/** A setting's URL key, where it differs from its name in the code. */
+interface UrlKey {
+  url?: string;
+}
+
 /** A number setting: clamped to [min, max], snapped to `step` by the controls (not by the URL). */
-export interface NumberParam {
+export interface NumberParam extends UrlKey {
   kind: 'number';
   label: string;
   default: number;
@@ -17,14 +22,14 @@ export interface NumberParam {
 }
 
 /** An on/off setting, written 0 or 1 in the URL. */
-export interface BooleanParam {
+export interface BooleanParam extends UrlKey {
   kind: 'boolean';
   label: string;
   default: boolean;
 }
 
 /** A setting with a fixed set of values. */
-export interface ChoiceParam<T extends string = string> {
+export interface ChoiceParam<T extends string = string> extends UrlKey {
   kind: 'choice';
   label: string;
   default: T;
@@ -46,7 +51,8 @@ export const PARAMS = {
   },
   r: { kind: 'number', label: 'r (R.E exponent)', default: 10, min: 0, max: 1000, step: 0.5, unit: '' },
   f: { kind: 'number', label: 'f (n = f·r)', default: 4, min: 0, max: 16, step: 0.05, unit: '' },
-  nl: { kind: 'boolean', label: 'N·L ≤ 0 cut-off', default: false },
+  // The URL keeps the paper's `nl` for the N·L ≤ 0 cut-off.
+  cutoff: { kind: 'boolean', label: 'N·L ≤ 0 cut-off', default: false, url: 'nl' },
   eye: { kind: 'choice', label: 'eye', default: 'inf', choices: ['inf', 'near'] },
   eyeDist: { kind: 'number', label: 'eye distance', default: 5, min: 1.5, max: 20, step: 0.1, unit: '' },
   az: { kind: 'number', label: 'light azimuth', default: 0, min: -180, max: 180, step: 1, unit: '°' },
@@ -92,4 +98,10 @@ export function defaultState(): State {
   const s = {} as Record<string, unknown>;
   for (const [name, p] of Object.entries(PARAMS)) s[name] = p.default;
   return s as State;
+}
+
+/** The key of parameter `name` in a URL (`nl` for the cut-off; otherwise its name). */
+export function urlKey(name: ParamName): string {
+  const p: Param = PARAMS[name];
+  return p.url ?? name;
 }

@@ -4,7 +4,7 @@
  * parameters (including `__proto__` and friends) are ignored with a note. Nothing from the URL is used
  * as a key: only the names in PARAMS are looked up.
  */
-import { defaultState, PARAMS, type Param, type ParamName, type State } from './params.ts';
+import { defaultState, PARAMS, urlKey, type Param, type ParamName, type State } from './params.ts';
 
 /** A parsed URL: the state it describes and what had to be corrected. */
 export interface ParsedParams {
@@ -13,6 +13,9 @@ export interface ParsedParams {
 }
 
 const MAX_SHOWN = 40;
+
+/** Each parameter by its URL key. */
+const BY_KEY = new Map((Object.keys(PARAMS) as ParamName[]).map((name) => [urlKey(name), name]));
 
 /** The text of a URL value, shortened and stripped of control characters, for a note. */
 function shown(raw: string): string {
@@ -68,7 +71,8 @@ export function parseParams(
   const notes: string[] = [];
   const seen = new Set<string>();
   for (const [key, raw] of new URLSearchParams(search)) {
-    if (!Object.hasOwn(PARAMS, key)) {
+    const name = BY_KEY.get(key);
+    if (name === undefined) {
       notes.push(`unknown parameter "${shown(key)}" ignored`);
       continue;
     }
@@ -77,12 +81,11 @@ export function parseParams(
       continue;
     }
     seen.add(key);
-    const name = key as ParamName;
     if (!reads.includes(name)) {
-      notes.push(`${name} does not apply to this page: ignored`);
+      notes.push(`${key} does not apply to this page: ignored`);
       continue;
     }
-    const { value, note } = parseValue(name, PARAMS[name], raw);
+    const { value, note } = parseValue(key, PARAMS[name], raw);
     (state as Record<ParamName, unknown>)[name] = value;
     if (note) notes.push(note);
   }
@@ -99,7 +102,7 @@ export function formatParams(
     const p = PARAMS[name],
       v = state[name];
     if (v === p.default) continue;
-    q.set(name, typeof v === 'boolean' ? (v ? '1' : '0') : String(v));
+    q.set(urlKey(name), typeof v === 'boolean' ? (v ? '1' : '0') : String(v));
   }
   const s = q.toString();
   return s ? `?${s}` : '';

@@ -21,7 +21,7 @@ export function describeFigure(name: FigureName, s: Readonly<State>): string {
   if (reads.includes('le') && reads.includes('r')) {
     // A figure that does not read f (bestf) compares with the paper's f = 4; one that reads the N·L
     // cut-off counts only the normals it leaves.
-    const m = maxPixelError(s.le, s.r, reads.includes('f') ? s.f : 4, reads.includes('nl') && s.nl);
+    const m = maxPixelError(s.le, s.r, reads.includes('f') ? s.f : 4, reads.includes('cutoff') && s.cutoff);
     text += ` Largest error over all normals: ${fmt(m.value, 2)} pixel levels at φ = ${fmt(m.phiDeg, 1)}°, θ = ${fmt(m.thetaDeg, 1)}°.`;
   }
   return text;

@@ -142,7 +142,7 @@ describe('on the article', () => {
           const input = (name: string) =>
             document.querySelector<HTMLInputElement>(`#controls input[type=range][id^="ctl-${name}-"]`);
           const nl = document.querySelector<HTMLInputElement>(
-            '#controls input[type=checkbox][id^="ctl-nl-"]',
+            '#controls input[type=checkbox][id^="ctl-cutoff-"]',
           );
           const toggle = document.querySelector<HTMLButtonElement>('.figure5 .plot-toggle');
           let draws = 0;

@@ -55,7 +55,7 @@ describe('GPU memory', () => {
             az: ((i * 13) % 360) - 180,
             r: 1 + (i % 50),
             f: 1 + (i % 6),
-            nl: i % 2 === 0,
+            cutoff: i % 2 === 0,
             eye: i % 3 === 0 ? 'near' : 'inf',
             light: i % 4 === 0 ? 'point' : 'directional',
             model: models[i % 3],

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { runJob } from '../../../src/plots/beyond-jobs.ts';
 import { Cancelled, createCompute } from '../../../src/plots/beyond-compute.ts';
 
-const P = { le: 90, r: 10, f: 4, nl: false, eyeDist: 5, lightDist: Infinity };
+const P = { le: 90, r: 10, f: 4, cutoff: false, eyeDist: 5, lightDist: Infinity };
 
 /** A stand-in Worker: records posts; the test answers, fails or checks termination by hand. */
 class FakeWorker extends EventTarget {

@@ -5,7 +5,7 @@ import { distanceSweep, finiteParams, finiteSurface, SWEEP } from '../../../src/
 
 describe('distance figure data', () => {
   it('sweeps log-spaced d from 1.5 to 50; magnitudes beside signed values; the limit is maxPixelError', () => {
-    const s = distanceSweep({ le: 90, r: 10, f: 4, nl: false, vary: 'eye' });
+    const s = distanceSweep({ le: 90, r: 10, f: 4, cutoff: false, vary: 'eye' });
     expect(s.d).toHaveLength(SWEEP.count);
     expect(s.d[0]).toBeCloseTo(1.5, 12);
     expect(s.d.at(-1)).toBeCloseTo(50, 10);
@@ -19,8 +19,8 @@ describe('distance figure data', () => {
   });
 
   it('the light comes in from infinity with vary = light, and Y is symmetric in L and E', () => {
-    const eye = distanceSweep({ le: 60, r: 20, f: 4, nl: false, vary: 'eye' });
-    const light = distanceSweep({ le: 60, r: 20, f: 4, nl: false, vary: 'light' });
+    const eye = distanceSweep({ le: 60, r: 20, f: 4, cutoff: false, vary: 'eye' });
+    const light = distanceSweep({ le: 60, r: 20, f: 4, cutoff: false, vary: 'light' });
     expect(light.vary).toBe('light');
     light.value.forEach((v, k) => expect(v).toBeCloseTo(eye.value[k] as number, 6));
   });
@@ -33,7 +33,7 @@ describe('distance figure data', () => {
   });
 
   it('the surface is errorSurfaceFinite on the 1° grid as rows, and its extreme maxPixelErrorFinite', () => {
-    const p = { le: 90, r: 10, f: 4, nl: false, eyeDist: 5, lightDist: Infinity };
+    const p = { le: 90, r: 10, f: 4, cutoff: false, eyeDist: 5, lightDist: Infinity };
     const sf = finiteSurface(p);
     expect(sf.x).toHaveLength(181);
     expect(sf.z).toHaveLength(181);

@@ -7,7 +7,7 @@ import {
   surfaceMarks,
   surfaceTraces,
   type Figure5Data,
-} from '../../../src/plots/figure5-spec.ts';
+} from '../../../src/plots/figure5-traces.ts';
 import {
   computeSurface,
   hoverCustomdata,
@@ -16,7 +16,7 @@ import {
   transpose,
 } from '../../../src/plots/surface-data.ts';
 
-const params = { le: 90, r: 10, f: 4, nl: false };
+const params = { le: 90, r: 10, f: 4, cutoff: false };
 const s = computeSurface(params);
 const data: Figure5Data = {
   params,

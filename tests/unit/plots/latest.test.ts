@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createLatestRunner } from '../../../src/plots/latest.ts';
+import { createRedrawRunner } from '../../../src/plots/redraw-runner.ts';
 
 /** A draw that waits until released, recording the state it read when it started. */
 function gatedDraw(read: () => number) {
@@ -15,11 +15,11 @@ function gatedDraw(read: () => number) {
 
 const tick = () => new Promise((r) => setTimeout(r, 0));
 
-describe('createLatestRunner (busy flag merging requests)', () => {
+describe('createRedrawRunner (busy flag merging requests)', () => {
   it('merges requests made during a draw into one more draw of the newest state', async () => {
     let state = 0;
     const g = gatedDraw(() => state);
-    const runner = createLatestRunner(g.draw, () => {});
+    const runner = createRedrawRunner(g.draw, () => {});
     runner.request();
     for (state = 1; state <= 5; state++) runner.request();
     state = 5;
@@ -33,7 +33,7 @@ describe('createLatestRunner (busy flag merging requests)', () => {
   it('sends errors to onError and keeps going', async () => {
     const errors: unknown[] = [];
     let n = 0;
-    const runner = createLatestRunner(
+    const runner = createRedrawRunner(
       () => (++n === 1 ? Promise.reject(new Error('boom')) : Promise.resolve()),
       (e) => errors.push(e),
     );
@@ -47,7 +47,7 @@ describe('createLatestRunner (busy flag merging requests)', () => {
 
   it('draws nothing after dispose, and idle still resolves', async () => {
     let n = 0;
-    const runner = createLatestRunner(
+    const runner = createRedrawRunner(
       () => Promise.resolve(void n++),
       () => {},
     );
@@ -61,7 +61,7 @@ describe('createLatestRunner (busy flag merging requests)', () => {
     let t = 0;
     const sleeps: number[] = [];
     const drawsAt: number[] = [];
-    const runner = createLatestRunner(
+    const runner = createRedrawRunner(
       () => Promise.resolve(void drawsAt.push(t)),
       () => {},
       {

@@ -21,7 +21,7 @@ import {
   transpose,
 } from '../../../src/plots/surface-data.ts';
 
-const PAPER = { le: 90, r: 10, f: 4, nl: false };
+const PAPER = { le: 90, r: 10, f: 4, cutoff: false };
 
 describe('surfaceArrays (Figure 5 as Plotly arrays)', () => {
   it('has x = φ and y = θ evenly from 0° to 180° and z[j][i] = errorSurface at (x[i], y[j])', () => {
@@ -34,7 +34,7 @@ describe('surfaceArrays (Figure 5 as Plotly arrays)', () => {
 
   it('computeSurface is errorSurface on the GRID × GRID grid with the cut-off passed through', () => {
     expect(GRID).toBeGreaterThanOrEqual(61);
-    const mine = computeSurface({ le: 120, r: 8, f: 4, nl: true });
+    const mine = computeSurface({ le: 120, r: 8, f: 4, cutoff: true });
     const ref = errorSurface({ leDeg: 120, r: 8, f: 4, nPhi: GRID, nTheta: GRID, cutoff: true });
     expect(mine.z).toEqual(ref.z);
     expect(mine.z).not.toEqual(errorSurface({ leDeg: 120, r: 8, f: 4, nPhi: GRID, nTheta: GRID }).z);
@@ -60,12 +60,12 @@ describe('normalInfo and errorAt (the hover and the sphere marker)', () => {
   it('uses the limit H = [−1, 0, 0] at [L,E] = 180° instead of throwing', () => {
     const i = normalInfo(0, 90, 180);
     expect(i.nuDeg).toBeCloseTo(0, 10);
-    expect(Number.isFinite(errorAt(0, 90, { le: 180, r: 10, f: 4, nl: false }))).toBe(true);
+    expect(Number.isFinite(errorAt(0, 90, { le: 180, r: 10, f: 4, cutoff: false }))).toBe(true);
   });
 
   it('agrees with the surface at grid points (to float32 rounding), with and without the cut-off', () => {
     for (const nl of [false, true]) {
-      const p = { le: 135, r: 10, f: 4, nl };
+      const p = { le: 135, r: 10, f: 4, cutoff: nl };
       const s = computeSurface(p);
       for (const [i, j] of [
         [30, 60],
@@ -110,16 +110,16 @@ describe('transpose', () => {
 describe('surfaceExtreme', () => {
   it('is maxPixelError, with the N·L cut-off when it is on', () => {
     expect(surfaceExtreme(PAPER)).toEqual(maxPixelError(90, 10, 4));
-    expect(surfaceExtreme({ ...PAPER, nl: true })).toEqual(maxPixelError(90, 10, 4, true));
+    expect(surfaceExtreme({ ...PAPER, cutoff: true })).toEqual(maxPixelError(90, 10, 4, true));
     // At [L,E] = 180° the cut-off zeroes every normal.
-    expect(surfaceExtreme({ le: 180, r: 10, f: 4, nl: true }).value).toBe(0);
+    expect(surfaceExtreme({ le: 180, r: 10, f: 4, cutoff: true }).value).toBe(0);
   });
 
   it('marks a normal the cut-off leaves drawn, and no sample of the drawn surface exceeds it', () => {
     for (const le of [0, 45, 90, 120, 150, 175])
       for (const r of [0.5, 1, 3, 10, 40])
         for (const f of [1, 4]) {
-          const p = { le, r, f, nl: true };
+          const p = { le, r, f, cutoff: true };
           const e = surfaceExtreme(p);
           expect(normalInfo(e.phiDeg, e.thetaDeg, le).nl).toBeGreaterThan(0);
           const z = computeSurface(p).z;

@@ -14,7 +14,7 @@ describe('drawSphere', () => {
   for (const c of [...CASES, { model: 'error', le: 90, r: 10, f: 4, nl: false, size: 128 } as const]) {
     it(`${c.model}, [L,E] = ${c.le}°, r = ${c.r}, f = ${c.f}, cut-off ${c.nl}: every pixel rounds the math module's value`, () => {
       const data = new Uint8ClampedArray(4 * c.size * c.size);
-      const s = sphereLighting({ ...defaultState(), le: c.le, r: c.r, f: c.f, nl: c.nl });
+      const s = sphereLighting({ ...defaultState(), le: c.le, r: c.r, f: c.f, cutoff: c.nl });
       drawSphere(data, c.size, s, c.model);
       const r = compare(c, { width: c.size, height: c.size, data: new Uint8Array(data.buffer) }, 0.5 + 1e-9);
       expect(r.inside).toBeGreaterThan(0.75 * c.size * c.size);

@@ -11,7 +11,15 @@ describe('parseParams', () => {
   it('reads valid values of every kind', () => {
     const { state, notes } = parseParams('?le=135&r=8&f=4.5&nl=1&model=error&size=300&fig=grid');
     expect(notes).toEqual([]);
-    expect(state).toMatchObject({ le: 135, r: 8, f: 4.5, nl: true, model: 'error', size: 300, fig: 'grid' });
+    expect(state).toMatchObject({
+      le: 135,
+      r: 8,
+      f: 4.5,
+      cutoff: true,
+      model: 'error',
+      size: 300,
+      fig: 'grid',
+    });
   });
 
   it('clamps out-of-range numbers to the table range, with a note', () => {
@@ -41,7 +49,7 @@ describe('parseParams', () => {
     expect(state.le).toBe(PARAMS.le.default);
     expect(state.r).toBe(PARAMS.r.default);
     expect(state.f).toBe(PARAMS.f.default);
-    expect(state.nl).toBe(PARAMS.nl.default);
+    expect(state.cutoff).toBe(PARAMS.cutoff.default);
     expect(state.model).toBe(PARAMS.model.default);
     expect(notes.join('\n')).toMatch(/le="NaN" is not a number/);
     expect(notes.join('\n')).toMatch(/r given twice/);
@@ -93,7 +101,7 @@ describe('parseParams', () => {
 describe('formatParams', () => {
   it('writes only what differs from the defaults, and round-trips through parseParams', () => {
     expect(formatParams(defaultState())).toBe('');
-    const s = { ...defaultState(), le: 135, r: 8.5, nl: true, model: 'nh' as const };
+    const s = { ...defaultState(), le: 135, r: 8.5, cutoff: true, model: 'nh' as const };
     const q = formatParams(s);
     expect(q).toBe('?le=135&r=8.5&nl=1&model=nh');
     expect(parseParams(q)).toEqual({ state: s, notes: [] });

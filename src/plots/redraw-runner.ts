@@ -7,7 +7,7 @@
  */
 
 /** A runner of `draw`: `request` asks for a draw, `idle` resolves once no draw is running or pending. */
-export interface LatestRunner {
+export interface RedrawRunner {
   request(): void;
   idle(): Promise<void>;
   dispose(): void;
@@ -22,11 +22,11 @@ export interface Pacing {
 }
 
 /** Runs `draw` at most once at a time, coalescing requests made meanwhile; errors go to `onError`. */
-export function createLatestRunner(
+export function createRedrawRunner(
   draw: () => Promise<void>,
   onError: (err: unknown) => void,
   pacing?: Pacing,
-): LatestRunner {
+): RedrawRunner {
   const now = pacing?.now ?? (() => performance.now());
   const sleep = pacing?.sleep ?? ((ms: number) => new Promise<void>((r) => setTimeout(r, ms)));
   let busy = false,

@@ -171,25 +171,25 @@ function readSources(dir: string): Map<string, string> {
 }
 
 /** Runs every check over `srcDir`; returns the problems found, one line each. */
-export function checkSource(srcDir: string): { problems: string[]; longFunctions: string[] } {
+export function checkSource(srcDir: string): string[] {
   const files = readSources(srcDir);
   const graph = importGraph(files);
   const problems = findCycles(graph).map((c) => `import cycle: ${c.join(' -> ')}`);
   for (const edge of importsInto(graph, 'embed'))
     problems.push(`imports the embed page's folder (only its entry may use it): ${edge}`);
-  const longFunctions = [...files].flatMap(([file, text]) =>
-    moduleFacts(file, text).longFunctions.map(
-      (f) => `function over ${MAX_FUNCTION_LINES} lines: ${file}:${f.line} ${f.name} (${f.lines} lines)`,
-    ),
-  );
-  return { problems, longFunctions };
+  for (const [file, text] of files)
+    for (const f of moduleFacts(file, text).longFunctions)
+      problems.push(
+        `function over ${MAX_FUNCTION_LINES} lines: ${file}:${f.line} ${f.name} (${f.lines} lines)`,
+      );
+  return problems;
 }
 
 if (process.argv[1] && normalize(process.argv[1]) === normalize(import.meta.filename)) {
-  const { problems, longFunctions } = checkSource(join(import.meta.dirname, '..', 'src'));
+  const problems = checkSource(join(import.meta.dirname, '..', 'src'));
   for (const p of problems) console.error(p);
-  // Reported, not yet failing: the big mounts are being split along their jobs.
-  for (const p of longFunctions) console.warn(`warning: ${p}`);
   if (problems.length > 0) process.exit(1);
-  console.log('check-source: no import cycles, and nothing outside src/embed/ imports from it');
+  console.log(
+    `check-source: no import cycles, nothing outside src/embed/ imports from it, no function over ${MAX_FUNCTION_LINES} lines`,
+  );
 }

@@ -5,6 +5,7 @@
  * figure's own (not in the URL); it starts from the paper's frame. SVG, drawn on demand: no WebGL needed.
  */
 import type { FigureView, MountFigure } from '../figures/contract.ts';
+import { onNextFrame } from '../ui/frame.ts';
 import { fmt } from '../ui/format.ts';
 import {
   arrowRotation,
@@ -99,33 +100,34 @@ function build(root: HTMLElement) {
   };
 }
 
-/** fig=identity: the identity explorer. */
-export const mountIdentity: MountFigure = (root): Promise<FigureView> => {
-  const ui = build(root);
-  let vectors = startVectors(),
-    view: View = { ...START_VIEW },
-    selected: VectorName = 'N',
-    frame = 0;
+/** The explorer's elements. */
+type Ui = ReturnType<typeof build>;
 
-  const render = () => {
-    frame = 0;
-    drawSphere(ui.svg, vectors, view, selected);
-    const t = identityTerms(vectors.L, vectors.E, vectors.N);
-    VECTOR_NAMES.forEach((name, k) => {
-      (ui.vecCells[k] as HTMLElement).textContent = `[${vectors[name].map((c) => fmt(c, 3)).join(', ')}]`;
-    });
-    ROWS.forEach(([key], k) => {
-      const v = key === 'diff' ? t.gram - t.detSquared : t[key];
-      const td = ui.cells[k] as HTMLElement;
-      td.dataset.value = String(v);
-      td.textContent = key === 'sum' || key === 'diff' ? tiny(v) : fmt(v, 6);
-    });
-    ui.select.value = selected;
-  };
-  const schedule = () => {
-    frame ||= requestAnimationFrame(render);
-  };
+/** What the explorer shows: the three vectors, the sphere's orientation and the vector the keys move. */
+interface Explorer {
+  vectors: ReturnType<typeof startVectors>;
+  view: View;
+  selected: VectorName;
+}
 
+/** Draws the sphere and fills the vectors' and the terms' cells for `x`. */
+function render(ui: Ui, x: Explorer): void {
+  drawSphere(ui.svg, x.vectors, x.view, x.selected);
+  const t = identityTerms(x.vectors.L, x.vectors.E, x.vectors.N);
+  VECTOR_NAMES.forEach((name, k) => {
+    (ui.vecCells[k] as HTMLElement).textContent = `[${x.vectors[name].map((c) => fmt(c, 3)).join(', ')}]`;
+  });
+  ROWS.forEach(([key], k) => {
+    const v = key === 'diff' ? t.gram - t.detSquared : t[key];
+    const td = ui.cells[k] as HTMLElement;
+    td.dataset.value = String(v);
+    td.textContent = key === 'sum' || key === 'diff' ? tiny(v) : fmt(v, 6);
+  });
+  ui.select.value = x.selected;
+}
+
+/** Dragging: a vector's tip moves it over the sphere; anywhere else turns the sphere. */
+function bindPointer(ui: Ui, x: Explorer, changed: () => void): void {
   /** The pointer's position in the sphere's view space (the SVG's coordinates with y up). */
   const pointer = (e: PointerEvent): [number, number] => {
     const m = ui.svg.getScreenCTM();
@@ -137,59 +139,71 @@ export const mountIdentity: MountFigure = (root): Promise<FigureView> => {
   ui.svg.addEventListener('pointerdown', (e) => {
     const name = (e.target as Element).closest('[data-vec]')?.getAttribute('data-vec') as VectorName | null;
     if (name) {
-      selected = name;
-      drag = { kind: 'vector', front: toView(vectors[name], view)[2] >= 0 };
+      x.selected = name;
+      drag = { kind: 'vector', front: toView(x.vectors[name], x.view)[2] >= 0 };
     } else {
-      const [x, y] = pointer(e);
-      drag = { kind: 'view', x, y };
+      const [px, py] = pointer(e);
+      drag = { kind: 'view', x: px, y: py };
     }
     ui.svg.setPointerCapture(e.pointerId);
     ui.svg.focus({ preventScroll: true });
     e.preventDefault();
-    schedule();
+    changed();
   });
   ui.svg.addEventListener('pointermove', (e) => {
     if (!drag) return;
-    const [x, y] = pointer(e);
-    if (drag.kind === 'vector') vectors[selected] = fromView(pointOnSphere(x, y, drag.front), view);
+    const [px, py] = pointer(e);
+    if (drag.kind === 'vector') x.vectors[x.selected] = fromView(pointOnSphere(px, py, drag.front), x.view);
     else {
-      view = {
-        yaw: view.yaw + (x - drag.x) * 90,
-        pitch: Math.max(-89, Math.min(89, view.pitch - (y - drag.y) * 90)),
+      x.view = {
+        yaw: x.view.yaw + (px - drag.x) * 90,
+        pitch: Math.max(-89, Math.min(89, x.view.pitch - (py - drag.y) * 90)),
       };
-      drag = { kind: 'view', x, y };
+      drag = { kind: 'view', x: px, y: py };
     }
-    schedule();
+    changed();
   });
   const end = () => void (drag = null);
   ui.svg.addEventListener('pointerup', end);
   ui.svg.addEventListener('pointercancel', end);
+}
+
+/** The keys (L, E, N pick a vector; arrows turn it), the vector menu and the reset button. */
+function bindKeys(ui: Ui, x: Explorer, changed: () => void): void {
   ui.svg.addEventListener('keydown', (e) => {
     const key = e.key.toUpperCase();
-    if (key === 'L' || key === 'E' || key === 'N') selected = key;
+    if (key === 'L' || key === 'E' || key === 'N') x.selected = key;
     else {
-      const rot = arrowRotation(e.key, view, e.shiftKey);
+      const rot = arrowRotation(e.key, x.view, e.shiftKey);
       if (!rot) return;
-      vectors[selected] = rotate(vectors[selected], rot.axis, rot.deg);
+      x.vectors[x.selected] = rotate(x.vectors[x.selected], rot.axis, rot.deg);
     }
     e.preventDefault();
-    schedule();
+    changed();
   });
   ui.select.addEventListener('change', () => {
-    selected = ui.select.value as VectorName;
-    schedule();
+    x.selected = ui.select.value as VectorName;
+    changed();
   });
   ui.reset.addEventListener('click', () => {
-    vectors = startVectors();
-    view = { ...START_VIEW };
-    schedule();
+    x.vectors = startVectors();
+    x.view = { ...START_VIEW };
+    changed();
   });
-  render();
+}
+
+/** fig=identity: the identity explorer. */
+export const mountIdentity: MountFigure = (root): Promise<FigureView> => {
+  const ui = build(root);
+  const x: Explorer = { vectors: startVectors(), view: { ...START_VIEW }, selected: 'N' };
+  const frame = onNextFrame(() => render(ui, x));
+  bindPointer(ui, x, frame.request);
+  bindKeys(ui, x, frame.request);
+  render(ui, x);
   return Promise.resolve({
     update() {},
     dispose() {
-      if (frame) cancelAnimationFrame(frame);
-      frame = 0;
+      frame.cancel();
       ui.figure.remove();
     },
   });

@@ -7,7 +7,7 @@
  */
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../figures/contract.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { ParamName } from '../state/params.ts';
 import { errorMessage } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
@@ -164,20 +164,41 @@ function surfaceFigure(
   };
 }
 
-/** fig=distance: the largest error against d for the eye and for a point light, and the finite surface. */
-export const mountDistance: MountFigure = async (root, store): Promise<FigureView> => {
+/** Computes the finite surface for `p` in the background and draws it in `gd`. */
+async function drawFiniteSurface(
+  P: PlotlyStatic,
+  gd: HTMLElement,
+  surfaces: ReturnType<typeof createCompute>,
+  p: FiniteSurfaceParams,
+  figure: HTMLElement,
+): Promise<void> {
+  const sf = await surfaces.run('finiteSurface', p);
+  const { traces, layout } = surfaceFigure(sf, p, plotColors(figure));
+  await P.react(gd, traces, layout, plotConfig());
+}
+
+/** The figure's caption: what each panel shows. */
+const CAPTION =
+  'Top: the largest |Y| over the normals the eye sees (maxErrorAgainstDistance) with the eye at distance ' +
+  'd from the centre of the unit sphere and the light directional, and with a point light at d and the ' +
+  'eye at infinity; the dashed line is the value with both at infinity (Table 3). Y is symmetric in L and ' +
+  'E, so the two curves coincide except where the eye’s horizon (N_z < 1/d) hides the peak. Bottom: Figure 5’s ' +
+  'error surface with the eye at the page’s eye distance (and the point light, when the page has one); ' +
+  'normals the eye cannot see (N_z < 1/d) are left at 0. Both are computed in the background.';
+
+/** The figure's shell: the sweep, the status line, the surface and the caption. */
+function distanceShell(root: HTMLElement) {
   const shell = plotShell(root, 'distance-figure', ['distance-sweep', 'distance-surface']);
   const [sweepGd, surfaceGd] = shell.graphs as [HTMLElement, HTMLElement];
   surfaceGd.before(shell.status);
-  shell.caption.textContent =
-    'Top: the largest |Y| over the normals the eye sees (maxErrorAgainstDistance) with the eye at distance ' +
-    'd from the centre of the unit sphere and the light directional, and with a point light at d and the ' +
-    'eye at infinity; the dashed line is the value with both at infinity (Table 3). Y is symmetric in L and ' +
-    'E, so the two curves coincide except where the eye’s horizon (N_z < 1/d) hides the peak. Bottom: Figure 5’s ' +
-    'error surface with the eye at the page’s eye distance (and the point light, when the page has one); ' +
-    'normals the eye cannot see (N_z < 1/d) are left at 0. Both are computed in the background.';
-  const sweeps = createCompute(),
-    surfaces = createCompute();
+  shell.caption.textContent = CAPTION;
+  return { shell, sweepGd, surfaceGd };
+}
+
+/** fig=distance: the largest error against d for the eye and for a point light, and the finite surface. */
+export const mountDistance: MountFigure = async (root, store): Promise<FigureView> => {
+  const { shell, sweepGd, surfaceGd } = distanceShell(root);
+  const [sweeps, surfaces] = [createCompute(), createCompute()];
   let Plotly: PlotlyStatic | null = null,
     sweepKey = '',
     curves: SweepCurve[] = [],
@@ -188,8 +209,7 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
 
   const drawSweep = async () => {
     const P = await load();
-    const s: Readonly<State> = store.get(),
-      p = finiteParams(s);
+    const p = finiteParams(store.get());
     const key = `${p.le}|${p.r}|${p.f}|${p.cutoff}`;
     const react = () => {
       const { traces, layout } = sweepFigure(curves, p, plotColors(shell.figure));
@@ -219,25 +239,24 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
   };
 
   const drawSurface = async () => {
-    const P = await load();
-    const p = finiteParams(store.get());
-    const sf = await surfaces.run('finiteSurface', p);
-    const { traces, layout } = surfaceFigure(sf, p, plotColors(shell.figure));
-    await P.react(surfaceGd, traces, layout, plotConfig());
+    await drawFiniteSurface(await load(), surfaceGd, surfaces, finiteParams(store.get()), shell.figure);
     shell.figure.dataset.surfaceRevision = String(++revision);
   };
 
   const onError = (err: unknown) => {
     if (err instanceof Cancelled || failed) return;
     failed = true;
-    sweepRunner.dispose();
-    surfaceRunner.dispose();
-    if (Plotly) for (const gd of shell.graphs) purgePlot(Plotly, gd);
+    stop();
     shell.status.textContent = '';
     showMessage(shell.graphs[0] as HTMLElement, `This figure could not be drawn: ${errorMessage(err)}`);
   };
   const sweepRunner = createRedrawRunner(drawSweep, onError, DRAG_PACING);
   const surfaceRunner = createRedrawRunner(drawSurface, onError, DRAG_PACING);
+  /** Stops both runners and frees the plots. */
+  const stop = () => {
+    for (const r of [sweepRunner, surfaceRunner]) r.dispose();
+    if (Plotly) for (const gd of shell.graphs) purgePlot(Plotly, gd);
+  };
   sweepRunner.request();
   surfaceRunner.request();
   await Promise.all([sweepRunner.idle(), surfaceRunner.idle()]);
@@ -250,11 +269,9 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
       surfaceRunner.request();
     },
     dispose() {
-      sweepRunner.dispose();
-      surfaceRunner.dispose();
+      stop();
       sweeps.dispose();
       surfaces.dispose();
-      if (Plotly) for (const gd of shell.graphs) purgePlot(Plotly, gd);
       shell.figure.remove();
     },
   };

@@ -25,6 +25,7 @@ import {
 import { createRedrawRunner } from './redraw-runner.ts';
 import { hasWebGL } from '../ui/webgl.ts';
 import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
+import { plotShell } from './plot-shell.ts';
 import {
   computeSurface,
   errorAt,
@@ -81,26 +82,18 @@ function captionText(p: SurfaceParams, extreme: Figure5Data['extreme']): string 
   );
 }
 
-/** Mounts Figure 5 into `root`; `fixed` = 'heatmap' draws only the 2-D view (fig=heatmap). */
-async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<FigureView> {
-  const webgl = hasWebGL();
-  const figure = document.createElement('figure');
-  figure.className = 'plot-figure figure5';
+/** Figure 5's elements: the plot shell (plot-shell.ts) with a toolbar holding the view toggle. */
+function figure5Shell(root: HTMLElement, fixed: Kind | undefined, webgl: boolean) {
+  const shell = plotShell(root, 'figure5');
+  const gd = shell.graphs[0] as unknown as PlotlyGraphDiv;
   const toolbar = document.createElement('div');
   toolbar.className = 'plot-toolbar';
   const toggle = document.createElement('button');
   toggle.type = 'button';
   toggle.className = 'plot-toggle';
-  const gd = document.createElement('div') as unknown as PlotlyGraphDiv;
-  gd.className = 'plot-graph';
-  const readout = document.createElement('p');
-  readout.className = 'plot-readout';
-  readout.setAttribute('aria-live', 'polite');
-  readout.textContent = 'Hover the plot or a sphere to read a normal’s φ, θ, N, ρ, ν and Y.';
-  const caption = document.createElement('figcaption');
   if (!fixed) toolbar.append(toggle);
-  figure.append(toolbar, gd, readout, caption);
-  root.append(figure);
+  shell.figure.prepend(toolbar);
+  shell.status.textContent = 'Hover the plot or a sphere to read a normal’s φ, θ, N, ρ, ν and Y.';
   if (!webgl && fixed !== 'heatmap') {
     showMessage(
       toolbar,
@@ -109,19 +102,16 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     );
     toggle.disabled = true;
   }
+  return { ...shell, gd, toggle };
+}
+type Figure5Shell = ReturnType<typeof figure5Shell>;
 
-  const kindOf = (s: Readonly<State>): Kind => fixed ?? (webgl ? s.view : 'heatmap');
-  let Plotly: PlotlyStatic | null = null,
-    drawnKind: Kind | null = null;
-  let revision = 0;
+/** The traces' numbers for a state, recomputed only when a setting they depend on changed. */
+function surfaceCache(): (p: SurfaceParams, marker: HoverNormal | null) => Figure5Data {
   let surface: ErrorSurface | undefined;
   let arrays: { key: string; x: number[]; y: number[]; z: number[][] } | null = null;
   let hoverData: { le: number; rows: number[][][]; transposed: number[][][] } | null = null;
-  let marker: HoverNormal | null = null;
-  let failed = false;
-
-  /** The traces' numbers for `p`, recomputed only when a setting they depend on changed. */
-  const dataFor = (p: SurfaceParams): Figure5Data => {
+  return (p, marker) => {
     const key = `${p.le}|${p.r}|${p.f}|${p.cutoff}`;
     if (arrays?.key !== key) {
       surface = computeSurface(p, surface);
@@ -142,88 +132,116 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       marker: marker && { ...marker, y: errorAt(marker.phiDeg, marker.thetaDeg, p) },
     };
   };
+}
 
-  // A phone's column (under NARROW_PX): the colour bar below, the camera further back (figure5-traces.ts);
-  // the figure redraws when its width crosses that, as a phone turns or an embedding frame resizes.
-  const isNarrow = () => gd.clientWidth > 0 && gd.clientWidth < NARROW_PX;
-  let drawnNarrow = false;
-  const widths = new ResizeObserver(() => {
-    if (drawnKind === 'surface' && isNarrow() !== drawnNarrow) runner.request();
+/** Publishes a hovered point of the plot on the hover channel (for the spheres). */
+function publishHover(e: PlotlyEvent): void {
+  const pt = e.points?.[0];
+  const at = pt && onSurface(Number(pt.x), Number(pt.y));
+  if (at) setHover({ ...at, source: 'surface' });
+}
+
+/**
+ * Figure 5's drawing: one Plotly.react of the state's view (surface or heatmap), then data-revision and a
+ * `figure-drawn` event whose detail holds the revision, the view, the settings and the timings.
+ */
+function figure5Drawing(ui: Figure5Shell, store: Store, kindOf: (s: Readonly<State>) => Kind) {
+  const dataFor = surfaceCache();
+  let Plotly: PlotlyStatic | null = null,
+    drawnKind: Kind | null = null,
+    drawnNarrow = false,
+    revision = 0;
+  const d = {
+    marker: null as HoverNormal | null,
+    // A phone's column (under NARROW_PX): the colour bar below, the camera further back (figure5-traces.ts).
+    isNarrow: () => ui.gd.clientWidth > 0 && ui.gd.clientWidth < NARROW_PX,
+    /** Whether the drawn surface was laid out for the other side of NARROW_PX. */
+    stale: () => drawnKind === 'surface' && d.isNarrow() !== drawnNarrow,
+    purge: () => void (Plotly && purgePlot(Plotly, ui.gd)),
+    async draw() {
+      const t0 = performance.now();
+      const s = store.get();
+      const kind = kindOf(s),
+        p = surfaceParams(s);
+      const data = dataFor(p, d.marker);
+      const computeMs = performance.now() - t0;
+      const colors = plotColors(ui.figure);
+      Plotly = kind === 'surface' ? await loadPlotly3d() : (Plotly ?? (await loadPlotly()));
+      // Switching views frees the other view's WebGL context at once.
+      if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, ui.gd);
+      drawnNarrow = d.isNarrow();
+      const traces = kind === 'surface' ? surfaceTraces(data, drawnNarrow) : heatmapTraces(data);
+      const layout = kind === 'surface' ? surfaceLayout(data, colors, drawnNarrow) : heatmapLayout(colors);
+      ui.gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
+      // The text first, so that Plotly sizes the plot to the space the text leaves (embedded figures).
+      ui.toggle.textContent = kind === 'surface' ? 'Show as a 2-D heatmap' : 'Show as a 3-D surface';
+      ui.caption.textContent = captionText(p, data.extreme);
+      const t1 = performance.now();
+      await Plotly.react(ui.gd, traces, layout, plotConfig());
+      const t2 = performance.now();
+      if (drawnKind !== kind) {
+        ui.gd.on('plotly_hover', publishHover);
+        ui.gd.on('plotly_unhover', () => setHover(null));
+      }
+      drawnKind = kind;
+      ui.figure.dataset.view = kind;
+      await nextFrame();
+      const timing = { computeMs, reactMs: t2 - t1, frameMs: performance.now() - t2 };
+      ui.figure.dataset.revision = String(++revision);
+      const detail = { revision, kind, ...p, ...timing };
+      ui.figure.dispatchEvent(new CustomEvent('figure-drawn', { bubbles: true, detail }));
+    },
+  };
+  return d;
+}
+
+/** The readout follows the hover channel; a normal hovered on a sphere is marked on the plot. */
+function followHover(
+  ui: Figure5Shell,
+  store: Store,
+  drawing: { marker: HoverNormal | null },
+  redraw: () => void,
+) {
+  const stop = onHover((h) => {
+    if (h) ui.status.textContent = readoutText(h, surfaceParams(store.get()));
+    if (h?.source === 'surface') return;
+    const next = h && onSurface(h.phiDeg, h.thetaDeg) ? h : null;
+    if (next === null && drawing.marker === null) return;
+    drawing.marker = next;
+    redraw();
   });
-  widths.observe(gd);
+  const initial = getHover();
+  if (initial?.source === 'sphere') drawing.marker = onSurface(initial.phiDeg, initial.thetaDeg) && initial;
+  return stop;
+}
 
-  const publish = (e: PlotlyEvent) => {
-    const pt = e.points?.[0];
-    const at = pt && onSurface(Number(pt.x), Number(pt.y));
-    if (at) setHover({ ...at, source: 'surface' });
-  };
-
-  const draw = async () => {
-    const t0 = performance.now();
-    const s = store.get();
-    const kind = kindOf(s),
-      p = surfaceParams(s);
-    const d = dataFor(p);
-    const computeMs = performance.now() - t0;
-    const colors = plotColors(figure);
-    Plotly = kind === 'surface' ? await loadPlotly3d() : (Plotly ?? (await loadPlotly()));
-    // Switching views frees the other view's WebGL context at once.
-    if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, gd);
-    const narrow = isNarrow();
-    drawnNarrow = narrow;
-    const traces = kind === 'surface' ? surfaceTraces(d, narrow) : heatmapTraces(d);
-    const layout = kind === 'surface' ? surfaceLayout(d, colors, narrow) : heatmapLayout(colors);
-    gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
-    // The text first, so that Plotly sizes the plot to the space the text leaves (embedded figures).
-    toggle.textContent = kind === 'surface' ? 'Show as a 2-D heatmap' : 'Show as a 3-D surface';
-    caption.textContent = captionText(p, d.extreme);
-    const t1 = performance.now();
-    await Plotly.react(gd, traces, layout, plotConfig());
-    const t2 = performance.now();
-    if (drawnKind !== kind) {
-      gd.on('plotly_hover', publish);
-      gd.on('plotly_unhover', () => setHover(null));
-    }
-    drawnKind = kind;
-    figure.dataset.view = kind;
-    await nextFrame();
-    const timing = { computeMs, reactMs: t2 - t1, frameMs: performance.now() - t2 };
-    figure.dataset.revision = String(++revision);
-    figure.dispatchEvent(
-      new CustomEvent('figure-drawn', { bubbles: true, detail: { revision, kind, ...p, ...timing } }),
-    );
-  };
-
+/** Mounts Figure 5 into `root`; `fixed` = 'heatmap' draws only the 2-D view (fig=heatmap). */
+async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<FigureView> {
+  const webgl = hasWebGL();
+  const ui = figure5Shell(root, fixed, webgl);
+  const drawing = figure5Drawing(ui, store, (s) => fixed ?? (webgl ? s.view : 'heatmap'));
+  let failed = false;
   const runner = createRedrawRunner(
-    draw,
+    () => drawing.draw(),
     (err) => {
       if (failed) return;
       failed = true;
-      if (Plotly) purgePlot(Plotly, gd);
-      gd.replaceChildren();
-      showMessage(gd, `Figure 5 could not be drawn: ${errorMessage(err)}`);
+      drawing.purge();
+      ui.gd.replaceChildren();
+      showMessage(ui.gd, `Figure 5 could not be drawn: ${errorMessage(err)}`);
       runner.dispose();
     },
     PACING,
   );
-
-  const showReadout = (h: HoverNormal | null) => {
-    if (h) readout.textContent = readoutText(h, surfaceParams(store.get()));
-  };
-  const stopHover = onHover((h) => {
-    showReadout(h);
-    if (h?.source === 'surface') return;
-    const next = h && onSurface(h.phiDeg, h.thetaDeg) ? h : null;
-    if (next === null && marker === null) return;
-    marker = next;
-    runner.request();
+  // The figure redraws when its width crosses NARROW_PX, as a phone turns or an embedding frame resizes.
+  const widths = new ResizeObserver(() => {
+    if (drawing.stale()) runner.request();
   });
-  const initial = getHover();
-  if (initial?.source === 'sphere') marker = onSurface(initial.phiDeg, initial.thetaDeg) && initial;
-  toggle.addEventListener('click', () => {
+  widths.observe(ui.gd);
+  const stopHover = followHover(ui, store, drawing, () => runner.request());
+  ui.toggle.addEventListener('click', () => {
     store.set({ view: store.get().view === 'surface' ? 'heatmap' : 'surface' });
   });
-
   runner.request();
   await runner.idle();
   let disposed = false;
@@ -237,8 +255,8 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       widths.disconnect();
       runner.dispose();
       stopHover();
-      if (Plotly) purgePlot(Plotly, gd);
-      figure.remove();
+      drawing.purge();
+      ui.figure.remove();
     },
   };
 }

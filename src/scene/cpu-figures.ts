@@ -7,12 +7,13 @@
 import type { FigureView, MountFigure } from '../figures/contract.ts';
 import { EYE } from '../math/index.ts';
 import type { State } from '../state/params.ts';
-import { createControls } from '../ui/controls.ts';
+import { onNextFrame } from '../ui/frame.ts';
 import { showMessage } from '../ui/message.ts';
 import { rasteriseNormals, shadeNormals, type NormalImage } from './cpu-mesh.ts';
 import { drawSphere, specularColour, type CpuModel } from './cpu-sphere.ts';
 import { cellLighting, GRID_CELLS, GRID_LE } from './grid-cells.ts';
 import { createGridFrame } from './grid-frame.ts';
+import { createLabLayout } from './lab-layout.ts';
 import { errorLegend } from './legend.ts';
 import { exactSphereLighting, eyeDistance, sphereLighting } from './lighting.ts';
 import { LOBE_PANELS, panelTitle } from './lobes.ts';
@@ -66,16 +67,12 @@ let scratch: ImageData | null = null;
  * their WebGL versions do); dispose removes `el` and stops watching.
  */
 function cpuView(el: HTMLElement, draw: () => void, fitTo?: HTMLElement): FigureView {
-  let frame = 0,
-    width = fitTo?.clientWidth;
+  let width = fitTo?.clientWidth;
   const redraw = () => {
-    frame = 0;
     draw();
     width = fitTo?.clientWidth;
   };
-  const request = () => {
-    if (!frame) frame = requestAnimationFrame(redraw);
-  };
+  const { request, cancel } = onNextFrame(redraw);
   const resizer = new ResizeObserver(() => {
     if (fitTo && fitTo.clientWidth !== width) request();
   });
@@ -87,7 +84,7 @@ function cpuView(el: HTMLElement, draw: () => void, fitTo?: HTMLElement): Figure
     },
     dispose() {
       resizer.disconnect();
-      cancelAnimationFrame(frame);
+      cancel();
       el.remove();
     },
   };
@@ -113,38 +110,22 @@ export const mountSphereWithoutWebGL: MountFigure = (root, store) => {
   );
 };
 
-/** The lab on the CPU: R.E | N.H | signed error for the page's light and eye, with the light's azimuth control. */
+/** The lab on the CPU: R.E | N.H | signed error for the page's light and eye, in the lab's layout (lab-layout.ts). */
 export const mountLabWithoutWebGL: MountFigure = (root, store) => {
   const { canvas, ctx } = canvas2d('lab-canvas');
-  const element = document.createElement('div');
-  element.className = 'lab';
-  const heads = document.createElement('div');
-  heads.className = 'lab-titles';
+  const layout = createLabLayout(root, canvas, store, { interactive: false });
   const panels = LOBE_PANELS.paper;
-  const headEls = panels.map(() => heads.appendChild(document.createElement('div')));
-  const controls = createControls(['az'], store, 'Light');
-  // The spheres' faint silhouettes, as the WebGL lab draws them (CSS only).
-  const stage = document.createElement('div');
-  stage.className = 'lab-stage';
-  stage.append(canvas);
-  for (let k = 0; k < 3; k++) {
-    const outline = stage.appendChild(document.createElement('div'));
-    outline.className = 'lab-outline';
-    outline.style.left = `${(100 * k) / 3}%`;
-  }
-  element.append(heads, stage, controls.element, errorLegend());
-  root.append(element);
-  showMessage(element, NOTE, 'figure-note');
+  showMessage(layout.element, NOTE, 'figure-note');
   const view = cpuView(
-    element,
+    layout.element,
     () => {
       const s: Readonly<State> = store.get();
       const cell = Math.max(96, Math.min(200, Math.floor((root.clientWidth || 600) / 3)));
       sizeCanvas(canvas, 3 * cell, cell);
-      element.style.setProperty('--lab-cell', `${cell}px`);
+      layout.element.style.setProperty('--lab-cell', `${cell}px`);
       const light = sphereLighting(s);
       panels.forEach((p, k) => {
-        (headEls[k] as HTMLElement).textContent = panelTitle(p, s);
+        (layout.heads[k] as HTMLElement).textContent = panelTitle(p, s);
         putSphere(ctx, k * cell, 0, cell, light, p as CpuModel, eyeDistance(s));
       });
     },
@@ -153,7 +134,7 @@ export const mountLabWithoutWebGL: MountFigure = (root, store) => {
   return Promise.resolve({
     ...view,
     dispose() {
-      controls.dispose();
+      layout.dispose();
       view.dispose();
     },
   });

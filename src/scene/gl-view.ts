@@ -7,6 +7,7 @@ import type { BufferGeometry, Material, WebGLRenderer } from 'three';
 import type { FigureView } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
+import { onNextFrame } from '../ui/frame.ts';
 import { exposeForTests, type DebugHandle } from './debug.ts';
 import { beginFrame, createRenderer } from './renderer.ts';
 
@@ -40,18 +41,18 @@ export interface GlViewOptions {
 export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlView {
   const renderer = createRenderer(canvas, o.preserveDrawingBuffer);
   let frames = 0,
-    raf = 0,
     disposed = false;
   const cleanups: (() => void)[] = [];
   const draw = () => {
-    raf = 0;
     if (disposed) return;
+    frame.cancel();
     beginFrame(renderer);
     o.draw(renderer);
     frames++;
   };
+  const frame = onNextFrame(draw);
   const request = () => {
-    if (!disposed && raf === 0) raf = requestAnimationFrame(draw);
+    if (!disposed) frame.request();
   };
   canvas.addEventListener('webglcontextrestored', request);
   const view: GlView = {
@@ -66,7 +67,7 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
     dispose() {
       if (disposed) return;
       disposed = true;
-      cancelAnimationFrame(raf);
+      frame.cancel();
       canvas.removeEventListener('webglcontextrestored', request);
       for (const fn of cleanups) fn();
       for (const g of o.resources.geometries) g.dispose();

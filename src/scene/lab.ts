@@ -1,22 +1,20 @@
 /**
- * The sphere lab (figure "lab"): three exact spheres side by side, R.E | N.H | signed error, lit by one
- * light and seen from +z as in the paper. Dragging on a sphere moves the light so that the highlight
- * (R = E) follows the pointer; hovering reads the pixel out and marks it on all three spheres, and a
- * hovered point of the error surface is marked too. Draws on demand; settings only change uniforms.
- * The `lobe` setting (lobes.ts) swaps the three models for physically based ones, one of them drawn by
- * three.js's own MeshPhongMaterial (phong-panel.ts): that switch changes defines and builds or frees the
- * three.js sphere, a recompilation, not a per-frame change.
+ * The sphere lab (figure "lab"): three exact spheres side by side, R.E | N.H | signed error (or, with the
+ * `lobe` setting, physically based lobes, one drawn by three.js's own MeshPhongMaterial), seen from +z as
+ * in the paper. Its layout is lab-layout.ts, its pointer lab-pointer.ts; this file holds the drawing.
  */
-import { Camera, Mesh, Scene } from 'three';
-import { acosDeg, DEG, fromPaperFrame, normalFromAngles, vec3 } from '../math/index.ts';
+import { Camera, Mesh, Scene, type WebGLRenderer } from 'three';
+import { fromPaperFrame, normalFromAngles } from '../math/index.ts';
 import type { MountFigure } from '../figures/contract.ts';
-import { PARAMS, type State } from '../state/params.ts';
+import type { State } from '../state/params.ts';
+import type { Store } from '../state/store.ts';
 import { createSphereMaterial, createViewportTriangle } from '../shaders/sphere-material.ts';
 import { setModel, setSpecular, type Model } from '../shaders/specular-uniforms.ts';
-import { createControls } from '../ui/controls.ts';
 import { onHover, setHover, type HoverNormal } from '../ui/hover.ts';
-import { createGlView } from './gl-view.ts';
+import { createGlView, type GlView } from './gl-view.ts';
 import { createReadout, labValues, readoutRows } from './lab-readout.ts';
+import { createLabLayout, type LabLayout } from './lab-layout.ts';
+import { bindLabPointer } from './lab-pointer.ts';
 import { errorLegend } from './legend.ts';
 import { azimuthBasis, eyeDistance, sphereLighting } from './lighting.ts';
 import {
@@ -30,7 +28,7 @@ import {
   type Panel,
 } from './lobes.ts';
 import { createPhongPanel, type PhongPanel } from './phong-panel.ts';
-import { sphereHit, viewportOf, type SphereHit } from './sphere-hit.ts';
+import { viewportOf, type SphereHit } from './sphere-hit.ts';
 import './scene.css';
 
 type Slot = 0 | 1 | 2;
@@ -42,42 +40,141 @@ const MAX_WIDTH = 960;
 /** The sphere material's model for a panel; three.js's own sphere leaves its slot's material idle. */
 const modelOf = (p: Panel): Model | null => (p === 'meshPhong' ? null : p);
 
-/** Rounds to a parameter's step, as its slider would. */
-function stepped(name: 'le' | 'az', v: number): number {
-  const { step, min, max } = PARAMS[name];
-  return Math.min(max, Math.max(min, Math.round(v / step) * step));
+/** The lab's three spheres: one material per slot, and three.js's MeshPhongMaterial sphere when shown. */
+class LabSpheres {
+  readonly geometry = createViewportTriangle();
+  readonly materials: ReturnType<typeof createSphereMaterial>[];
+  readonly mesh: Mesh;
+  readonly scene: Scene;
+  readonly camera = new Camera();
+  panels: readonly Panel[];
+  phong: PhongPanel | null = null;
+  cell = 0;
+
+  constructor(public lobe: Lobe) {
+    this.panels = LOBE_PANELS[lobe];
+    this.materials = perSlot((k) => createSphereMaterial(modelOf(this.panels[k] as Panel) ?? 're'));
+    this.mesh = new Mesh(this.geometry, this.materials[0]);
+    this.mesh.frustumCulled = false;
+    this.scene = new Scene().add(this.mesh);
+  }
+
+  /** Draws the three spheres side by side, one viewport each. */
+  draw(renderer: WebGLRenderer): void {
+    const c = this.cell;
+    for (const k of SLOTS) {
+      renderer.setViewport(k * c, 0, c, c);
+      renderer.setScissor(k * c, 0, c, c);
+      if (this.panels[k] === 'meshPhong' && this.phong) this.phong.draw(renderer);
+      else {
+        this.mesh.material = this.materials[k] as (typeof this.materials)[number];
+        renderer.render(this.scene, this.camera);
+      }
+    }
+  }
+
+  /** Switches the models: defines (a recompilation), and builds or frees the three.js sphere. */
+  setLobe(lobe: Lobe): void {
+    this.lobe = lobe;
+    this.panels = LOBE_PANELS[lobe];
+    for (const k of SLOTS) {
+      const model = modelOf(this.panels[k] as Panel);
+      if (model) setModel(this.materials[k] as (typeof this.materials)[number], model);
+    }
+    const wantPhong = this.panels.includes('meshPhong');
+    if (wantPhong && !this.phong) this.phong = createPhongPanel();
+    if (!wantPhong && this.phong) {
+      this.phong.dispose();
+      this.phong = null;
+    }
+  }
+
+  /** Sets the lighting, the eye distance and the lobes' exposure from the state (uniforms only). */
+  apply(s: Readonly<State>): void {
+    const lighting = sphereLighting(s);
+    const exposure = 1 / peakOfNormalizedLobes(s.r, s.f);
+    for (const m of this.materials) {
+      setSpecular(m, lighting);
+      m.uniforms.uEyeDist.value = eyeDistance(s);
+      m.uniforms.uExposure.value = exposure;
+    }
+    this.phong?.update(lighting, eyeDistance(s), exposure);
+  }
+}
+
+/** The lab's texts and readout: titles, caption, legend and the hovered pixel's values. */
+function labText(layout: LabLayout, spheres: LabSpheres) {
+  let readout = createReadout(readoutRows(spheres.lobe));
+  let hovered: SphereHit | null = null;
+  return {
+    /** The readout's rows and the legend for the lobes shown. */
+    setLobe() {
+      readout = createReadout(readoutRows(spheres.lobe));
+      layout.setReadout(readout.element);
+      const legend = errorLegend(spheres.lobe === 'three' ? THREE_DIFFERENCE_CAPTION : undefined);
+      legend.hidden = !spheres.panels.some(isDifference);
+      layout.setLegend(legend);
+    },
+    /** The titles, the caption and the hovered point's values for `s`. */
+    show(s: Readonly<State>) {
+      SLOTS.forEach((k) => (layout.heads[k].textContent = panelTitle(spheres.panels[k] as Panel, s)));
+      const text = lobeCaption(spheres.lobe, s);
+      layout.caption.hidden = text === null;
+      layout.caption.textContent = text ?? '';
+      if (!hovered) return;
+      const v = labValues(hovered, sphereLighting(s), spheres.lobe, 1 / peakOfNormalizedLobes(s.r, s.f));
+      readout.show(v);
+      setHover({ phiDeg: v.phiDeg, thetaDeg: v.thetaDeg, source: 'sphere' });
+    },
+    hover(hit: SphereHit | null) {
+      hovered = hit;
+      if (!hit) {
+        readout.show(null);
+        setHover(null);
+      }
+    },
+  };
+}
+
+/** Sizes the lab to `root` (three cells in a row, at most MAX_WIDTH wide and fitting the window's height). */
+function fitLab(root: HTMLElement, view: GlView, spheres: LabSpheres, layout: LabLayout): () => void {
+  const resize = () => {
+    const width = Math.min(root.clientWidth || MAX_WIDTH, MAX_WIDTH, 3 * (innerHeight - 110));
+    const next = Math.max(60, Math.floor(width / 3));
+    if (next === spheres.cell) return;
+    spheres.cell = next;
+    view.renderer.setSize(3 * next, next);
+    layout.element.style.setProperty('--lab-cell', `${next}px`);
+    view.request();
+  };
+  const resizer = new ResizeObserver(resize);
+  resizer.observe(root);
+  resize();
+  return () => resizer.disconnect();
+}
+
+/** Marks a normal hovered on the error surface, in the frame of the light seen from the centre. */
+function markSurfaceHover(layout: LabLayout, store: Store): () => void {
+  return onHover((h: HoverNormal | null) => {
+    if (h?.source === 'sphere') return;
+    const s = store.get();
+    const N = h
+      ? fromPaperFrame([0, 0, 0], azimuthBasis(s.az), normalFromAngles([0, 0, 0], h.phiDeg, h.thetaDeg))
+      : null;
+    layout.mark(N ? viewportOf(N, eyeDistance(s)) : null);
+  });
 }
 
 /** Mounts the lab into `root`; resolves once its first frame is drawn. */
 export const mountLab: MountFigure = (root, store) => {
   const canvas = document.createElement('canvas');
   canvas.className = 'lab-canvas';
-  const geometry = createViewportTriangle();
-  let lobe: Lobe = store.get().lobe;
-  let panels = LOBE_PANELS[lobe];
-  const materials = perSlot((k) => createSphereMaterial(modelOf(panels[k]) ?? 're'));
-  /** three.js's MeshPhongMaterial sphere, while the lobe setting shows it. */
-  let phong: PhongPanel | null = null;
-  const mesh = new Mesh(geometry, materials[0]);
-  mesh.frustumCulled = false;
-  const scene = new Scene().add(mesh);
-  const camera = new Camera();
-  let cell = 0;
+  const spheres = new LabSpheres(store.get().lobe);
   const view = createGlView(canvas, {
     name: 'lab',
     store,
-    resources: { geometries: [geometry], materials },
-    draw(renderer) {
-      for (const k of SLOTS) {
-        renderer.setViewport(k * cell, 0, cell, cell);
-        renderer.setScissor(k * cell, 0, cell, cell);
-        if (panels[k] === 'meshPhong' && phong) phong.draw(renderer);
-        else {
-          mesh.material = materials[k];
-          renderer.render(scene, camera);
-        }
-      }
-    },
+    resources: { geometries: [spheres.geometry], materials: spheres.materials },
+    draw: (renderer) => spheres.draw(renderer),
     debug: {
       /** Draws now, so a test can read the drawing buffer in the same task. */
       draw: () => view.draw(),
@@ -85,192 +182,43 @@ export const mountLab: MountFigure = (root, store) => {
       programs: () => view.renderer.info.programs?.length ?? 0,
     },
   });
-
-  const element = document.createElement('div');
-  element.className = 'lab';
-  const heads = document.createElement('div');
-  heads.className = 'lab-titles';
-  const headEls = perSlot(() => heads.appendChild(document.createElement('div')));
-  const stage = document.createElement('div');
-  stage.className = 'lab-stage';
-  const markers = SLOTS.map(() => {
-    const m = document.createElement('div');
-    m.className = 'lab-marker';
-    m.hidden = true;
-    return m;
+  const layout = createLabLayout(root, canvas, store, { interactive: true });
+  const text = labText(layout, spheres);
+  bindLabPointer(canvas, store, {
+    hover(hit, p) {
+      text.hover(hit);
+      layout.mark(p);
+      text.show(store.get());
+    },
+    leave() {
+      text.hover(null);
+      layout.mark(null);
+    },
   });
-  // Faint silhouettes over the black spheres (CSS only: the canvas keeps the paper's pixel values).
-  const outlines = SLOTS.map((k) => {
-    const o = document.createElement('div');
-    o.className = 'lab-outline';
-    o.style.left = `${(100 * k) / 3}%`;
-    return o;
-  });
-  stage.append(canvas, ...outlines, ...markers);
-  const caption = document.createElement('p');
-  caption.className = 'lab-caption';
-  let readout = createReadout(readoutRows(lobe));
-  const lobeControls = createControls(['lobe'], store, 'Models');
-  const controls = createControls(['az'], store, 'Light');
-  const hint = document.createElement('p');
-  hint.className = 'lab-hint';
-  hint.textContent =
-    'Drag on a sphere to move the light: the highlight follows the pointer. Hover to read that pixel.';
-  const settings = document.createElement('div');
-  settings.className = 'lab-settings';
-  settings.append(lobeControls.element, controls.element, hint);
-  const below = document.createElement('div');
-  below.className = 'lab-below';
-  let legend = errorLegend();
-  below.append(readout.element, settings, legend);
-  element.append(heads, stage, caption, below);
-  root.append(element);
-
-  /** Switches the three models: defines, the three.js sphere, the readout's rows and the legend. */
-  const applyLobe = (next: Lobe) => {
-    lobe = next;
-    panels = LOBE_PANELS[lobe];
-    for (const k of SLOTS) {
-      const model = modelOf(panels[k]);
-      if (model) setModel(materials[k], model);
-    }
-    const wantPhong = panels.includes('meshPhong');
-    if (wantPhong && !phong) phong = createPhongPanel();
-    if (!wantPhong && phong) {
-      phong.dispose();
-      phong = null;
-    }
-    const nextReadout = createReadout(readoutRows(lobe));
-    readout.element.replaceWith(nextReadout.element);
-    readout = nextReadout;
-    const nextLegend = errorLegend(lobe === 'three' ? THREE_DIFFERENCE_CAPTION : undefined);
-    nextLegend.hidden = !panels.some(isDifference);
-    legend.replaceWith(nextLegend);
-    legend = nextLegend;
-  };
-
-  const apply = (s: Readonly<State>) => {
-    const lighting = sphereLighting(s);
-    const exposure = 1 / peakOfNormalizedLobes(s.r, s.f);
-    for (const m of materials) {
-      setSpecular(m, lighting);
-      m.uniforms.uEyeDist.value = eyeDistance(s);
-      m.uniforms.uExposure.value = exposure;
-    }
-    phong?.update(lighting, eyeDistance(s), exposure);
-    SLOTS.forEach((k) => (headEls[k].textContent = panelTitle(panels[k], s)));
-    const text = lobeCaption(lobe, s);
-    caption.hidden = text === null;
-    caption.textContent = text ?? '';
-  };
-
-  const resize = () => {
-    const width = Math.min(root.clientWidth || MAX_WIDTH, MAX_WIDTH, 3 * (innerHeight - 110));
-    const next = Math.max(60, Math.floor(width / 3));
-    if (next === cell) return;
-    cell = next;
-    view.renderer.setSize(3 * cell, cell);
-    element.style.setProperty('--lab-cell', `${cell}px`);
-    view.request();
-  };
-  const resizer = new ResizeObserver(resize);
-  resizer.observe(root);
-
-  /** Shows the markers at viewport position p of every sphere (null hides them). */
-  const mark = (p: readonly [number, number] | null) =>
-    markers.forEach((m, k) => {
-      m.hidden = p === null;
-      if (p) {
-        m.style.left = `${((k + (p[0] + 1) / 2) / 3) * 100}%`;
-        m.style.top = `${((1 - p[1]) / 2) * 100}%`;
-      }
-    });
-
-  /** The sphere point under a pointer event, with the viewport position it was found at. */
-  const pick = (e: PointerEvent): { hit: SphereHit; p: [number, number] } | null => {
-    const rect = canvas.getBoundingClientRect();
-    const w = rect.width / 3;
-    if (w <= 0) return null;
-    const px = e.clientX - rect.left,
-      k = Math.min(2, Math.max(0, Math.floor(px / w)));
-    const p: [number, number] = [((px - k * w) / w) * 2 - 1, 1 - ((e.clientY - rect.top) / rect.height) * 2];
-    const hit = sphereHit(p[0], p[1], eyeDistance(store.get()));
-    return hit ? { hit, p } : null;
-  };
-
-  /** Puts the light where the highlight peaks at `hit`: L = M, the eye reflected about N. */
-  const moveLight = ({ P: N, E }: SphereHit) => {
-    const L = vec3.scaleAndAdd([0, 0, 0], vec3.scale([0, 0, 0], E, -1), N, 2 * vec3.dot(N, E));
-    const le = stepped('le', acosDeg(L[2]));
-    const az = Math.hypot(L[0], L[1]) > 1e-9 ? stepped('az', Math.atan2(L[1], -L[0]) / DEG) : store.get().az;
-    store.set({ le, az });
-  };
-
-  let dragging = false;
-  /** The hovered point, kept so the readout follows setting changes while the pointer rests. */
-  let hovered: SphereHit | null = null;
-  const showHovered = (s: Readonly<State>) => {
-    if (!hovered) return;
-    const v = labValues(hovered, sphereLighting(s), lobe, 1 / peakOfNormalizedLobes(s.r, s.f));
-    readout.show(v);
-    setHover({ phiDeg: v.phiDeg, thetaDeg: v.thetaDeg, source: 'sphere' });
-  };
-  const leave = () => {
-    hovered = null;
-    readout.show(null);
-    mark(null);
-    setHover(null);
-  };
-  const hover = (e: PointerEvent) => {
-    const found = pick(e);
-    if (!found) return leave();
-    if (dragging) moveLight(found.hit);
-    hovered = found.hit;
-    mark(found.p);
-    showHovered(store.get());
-  };
-  canvas.addEventListener('pointermove', hover);
-  canvas.addEventListener('pointerdown', (e) => {
-    if (!pick(e)) return;
-    dragging = true;
-    canvas.setPointerCapture(e.pointerId);
-    hover(e);
-  });
-  const stop = () => (dragging = false);
-  canvas.addEventListener('pointerup', stop);
-  canvas.addEventListener('pointercancel', stop);
-  canvas.addEventListener('pointerleave', () => {
-    if (!dragging) leave();
-  });
-
-  /** Marks a normal hovered on the error surface, in the frame of the light seen from the centre. */
-  const offHover = onHover((h: HoverNormal | null) => {
-    if (h?.source === 'sphere') return;
-    const s = store.get();
-    const N = h
-      ? fromPaperFrame([0, 0, 0], azimuthBasis(s.az), normalFromAngles([0, 0, 0], h.phiDeg, h.thetaDeg))
-      : null;
-    mark(N ? viewportOf(N, eyeDistance(s)) : null);
-  });
-
+  const offHover = markSurfaceHover(layout, store);
+  const unfit = fitLab(root, view, spheres, layout);
   view.onDispose(() => {
-    phong?.dispose();
-    resizer.disconnect();
+    spheres.phong?.dispose();
+    unfit();
     offHover();
-    controls.dispose();
-    lobeControls.dispose();
-    element.remove();
+    layout.dispose();
   });
-  applyLobe(lobe);
+  const apply = (s: Readonly<State>) => {
+    if (s.lobe !== spheres.lobe) {
+      spheres.setLobe(s.lobe);
+      text.setLobe();
+    }
+    spheres.apply(s);
+    text.show(s);
+  };
+  spheres.setLobe(spheres.lobe);
+  text.setLobe();
   apply(store.get());
-  resize();
   view.draw();
   return Promise.resolve({
     update(s) {
       if (view.disposed) return;
-      if (s.lobe !== lobe) applyLobe(s.lobe);
       apply(s);
-      showHovered(s);
       view.request();
     },
     dispose: () => view.dispose(),

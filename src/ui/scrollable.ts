@@ -3,19 +3,16 @@
  * box that fits adds no tab stop). Re-checked, once per animation frame at most, after the box resizes or
  * anything inside it changes (a plot laying itself out again changes only deep descendants' styles).
  */
+import { onNextFrame } from './frame.ts';
 
 /** Keeps `el` keyboard-focusable exactly while it scrolls; returns the function that stops watching. */
 export function keyboardScrollable(el: HTMLElement): () => void {
-  let frame = 0;
-  const check = () => {
-    frame = 0;
+  const check = onNextFrame(() => {
     const scrolls = el.scrollHeight > el.clientHeight + 1 || el.scrollWidth > el.clientWidth + 1;
     if (scrolls) el.tabIndex = 0;
     else el.removeAttribute('tabindex');
-  };
-  const request = () => {
-    if (!frame) frame = requestAnimationFrame(check);
-  };
+  });
+  const request = check.request;
   const size = new ResizeObserver(request);
   size.observe(el);
   const content = new MutationObserver(request);
@@ -27,7 +24,7 @@ export function keyboardScrollable(el: HTMLElement): () => void {
   });
   request();
   return () => {
-    cancelAnimationFrame(frame);
+    check.cancel();
     size.disconnect();
     content.disconnect();
   };

@@ -25,7 +25,7 @@ describe('the source check', () => {
       'plots/view.ts': "import { m } from '../ui/mount.ts';\nexport const v = m;\n",
       'plots/leaf.ts': 'export const x = 1;\n',
     });
-    expect(checkSource(dir).problems).toEqual([
+    expect(checkSource(dir)).toEqual([
       'import cycle: figures/registry.ts -> plots/view.ts -> ui/mount.ts -> figures/registry.ts',
     ]);
   });
@@ -37,7 +37,7 @@ describe('the source check', () => {
       'plots/view.ts': "import { showMessage } from '../ui/message.ts';\nexport const v = showMessage;\n",
       'ui/message.ts': 'export const showMessage = 1;\n',
     });
-    expect(checkSource(dir).problems).toEqual([]);
+    expect(checkSource(dir)).toEqual([]);
   });
 
   it('does not count type-only imports as edges, but counts re-exports', () => {
@@ -65,10 +65,9 @@ describe('the source check', () => {
       'ui/describe.ts': "import { e } from '../embed/main.ts';\nexport const d = e;\n",
       'ui/long.ts': long,
     });
-    const { problems, longFunctions } = checkSource(dir);
-    expect(problems).toEqual([
+    expect(checkSource(dir)).toEqual([
       "imports the embed page's folder (only its entry may use it): ui/describe.ts -> embed/main.ts",
+      'function over 80 lines: ui/long.ts:1 big (92 lines)',
     ]);
-    expect(longFunctions).toEqual(['function over 80 lines: ui/long.ts:1 big (92 lines)']);
   });
 });

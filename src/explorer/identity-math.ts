@@ -1,5 +1,5 @@
 /**
- * The identity explorer's pure parts (issue 6, "The identity explorer"; eqs. 10 and 11): the terms of
+ * The identity explorer's pure parts ("The identity explorer"; eqs. 10 and 11): the terms of
  * eq. 10 and both sides of eq. 11 for three unit vectors, from the math module; the orthographic view of
  * the sphere they are dragged on; and the rotations that move a vector by pointer or keyboard.
  */

@@ -1,9 +1,4 @@
-/**
- * fig=identity (issue 6, "The identity explorer"; the paper's eqs. 10 and 11): three unit vectors L, E, N
- * that the reader drags on a sphere (or turns with the arrow keys), and live, each term of eq. 10 with
- * their sum, and both sides of eq. 11 for M = [L|E|N], all computed by the math module. The vectors are the
- * figure's own (not in the URL); it starts from the paper's frame. SVG, drawn on demand: no WebGL needed.
- */
+/** fig=identity: the identity explorer (eqs. 10 and 11), its rendering, pointer and keys. */
 import type { FigureView, MountFigure } from '../figures/contract.ts';
 import { onNextFrame } from '../ui/frame.ts';
 import { fmt } from '../ui/format.ts';

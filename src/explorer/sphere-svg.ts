@@ -1,5 +1,5 @@
 /**
- * The identity explorer's drawing (issue 6): an orthographic unit sphere in SVG with its three great
+ * The identity explorer's drawing: an orthographic unit sphere in SVG with its three great
  * circles of the axes, the arcs between L, E and N, and each vector as a line from the centre to a
  * draggable, lettered handle. Parts behind the sphere are dashed and faint; nearer vectors are drawn over farther.
  * Redrawn whole on each change (a few dozen elements).

@@ -1,5 +1,5 @@
 /**
- * The numbers of the best-factor figure (issue 6, "The best factor"), all from the math module: f* and the
+ * The numbers of the best-factor figure ("The best factor"), all from the math module: f* and the
  * error it leaves against [L,E] for a few r, the error of the paper's f = 4 beside it, and the large-r limit
  * 4cos([L,E]/2) with its error.
  */
@@ -21,7 +21,7 @@ export interface BestFactorCurve {
   errorF4: number[];
 }
 
-/** Issue 6: bestFactor(le, r, 'max') and |maxPixelError(le, r, 4)| at each [L,E] of `les`. */
+/** bestFactor(le, r, 'max') and |maxPixelError(le, r, 4)| at each [L,E] of `les`. */
 export function bestFactorCurve(r: number, les: readonly number[] = LE_SAMPLES): BestFactorCurve {
   const c: BestFactorCurve = { r, le: [...les], f: [], fHigh: [], error: [], errorF4: [] };
   for (const le of les) {
@@ -34,7 +34,7 @@ export function bestFactorCurve(r: number, les: readonly number[] = LE_SAMPLES):
   return c;
 }
 
-/** Issue 6: bestFactorCurve for each r of `rs`. */
+/** bestFactorCurve for each r of `rs`. */
 export function bestFactorCurves(rs: readonly number[] = BEST_F_RS): BestFactorCurve[] {
   return rs.map((r) => bestFactorCurve(r));
 }
@@ -54,7 +54,7 @@ export interface BestFactorPoint {
   errorF4: number;
 }
 
-/** Issue 6: bestFactor(le, r, 'max') beside |maxPixelError(le, r, 4)|, for one [L,E] and r. */
+/** bestFactor(le, r, 'max') beside |maxPixelError(le, r, 4)|, for one [L,E] and r. */
 export function bestFactorAt(le: number, r: number): BestFactorPoint {
   const b = bestFactor(le, r);
   return { f: b.f, fHigh: b.fHigh, error: b.error, errorF4: Math.abs(maxPixelError(le, r, 4).value) };

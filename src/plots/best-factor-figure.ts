@@ -1,5 +1,5 @@
 /**
- * fig=bestf (issue 6, "The best factor"; section "Beyond the paper"): f* against [L,E] for r = 10, 40 and
+ * fig=bestf ("The best factor"; section "Beyond the paper"): f* against [L,E] for r = 10, 40 and
  * 200 beside the paper's f = 4 and the large-r limit 4cos([L,E]/2), and below it the largest |Y| that f*
  * leaves against the one f = 4 leaves. The curves (≈ 0.5 s of bestFactor calls) are computed once per page
  * in a worker; only the marker of the page's [L,E] and r follows the state.

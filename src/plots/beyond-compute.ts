@@ -1,5 +1,5 @@
 /**
- * Runs issue 6's slow jobs (beyond-jobs.ts) in a Web Worker, so that a figure's computation never blocks a
+ * Runs the beyond-the-paper figures' slow jobs (beyond-jobs.ts) in a Web Worker, so that a figure's computation never blocks a
  * dragged slider; `cancel` stops a computation whose settings are stale by ending the worker (a new one
  * starts with the next job). Where no worker can start, the jobs run on the main thread after a task.
  */

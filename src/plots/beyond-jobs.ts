@@ -1,5 +1,5 @@
 /**
- * The slow computations of issue 6's figures, by name, so that they can run in a Web Worker
+ * The slow computations of the beyond-the-paper figures, by name, so that they can run in a Web Worker
  * (beyond-worker.ts) or, without one, on the main thread (beyond-compute.ts). Arguments and results are
  * plain data (structured-cloneable).
  */
@@ -25,7 +25,7 @@ export interface JobRequest {
 }
 export type JobAnswer = { id: number; ok: true; value: unknown } | { id: number; ok: false; error: string };
 
-/** Runs job `name` on `args` (issue 6's figures); throws what the math module throws. */
+/** Runs job `name` on `args` (the beyond-the-paper figures); throws what the math module throws. */
 export function runJob<K extends JobName>(name: K, args: JobArgs<K>): JobResult<K> {
   const job = JOBS[name] as (a: JobArgs<K>) => JobResult<K>;
   return job(args);

@@ -1,4 +1,4 @@
-/** The Web Worker of issue 6's figures: runs the jobs of beyond-jobs.ts off the main thread. */
+/** The Web Worker of the beyond-the-paper figures: runs the jobs of beyond-jobs.ts off the main thread. */
 import { errorMessage } from '../ui/format.ts';
 import { runJob, type JobAnswer, type JobRequest } from './beyond-jobs.ts';
 

@@ -1,5 +1,5 @@
 /**
- * The numbers of the finite-distance figure (issue 6, "Finite eyes and lights"; the paper's remark that an
+ * The numbers of the finite-distance figure ("Finite eyes and lights"; the paper's remark that an
  * eye nearer than about 5 units raises the error), from the math module: the largest error against the
  * distance d of the eye or of a point light, and the error surface with the eye at the page's distance.
  */
@@ -35,7 +35,7 @@ export interface SweepCurve {
   atInfinity: MaxError;
 }
 
-/** Issue 6: maxErrorAgainstDistance over SWEEP for one scene, magnitudes beside the signed extremes. */
+/** maxErrorAgainstDistance over SWEEP for one scene, magnitudes beside the signed extremes. */
 export function distanceSweep(p: SweepParams): SweepCurve {
   const s = maxErrorAgainstDistance({
     leDeg: p.le,
@@ -86,7 +86,7 @@ export interface FiniteSurface {
   extreme: MaxError;
 }
 
-/** Issue 6: errorSurfaceFinite on Figure 5's 1° grid and maxPixelErrorFinite, for one finite scene. */
+/** errorSurfaceFinite on Figure 5's 1° grid and maxPixelErrorFinite, for one finite scene. */
 export function finiteSurface(p: FiniteSurfaceParams): FiniteSurface {
   const o = { leDeg: p.le, r: p.r, f: p.f, cutoff: p.cutoff, eyeDist: p.eyeDist, lightDist: p.lightDist };
   return {

@@ -1,9 +1,6 @@
 /**
- * fig=distance (issue 6, "Finite eyes and lights"; the paper's remark after eq. 12 that an eye nearer than
- * about 5 units raises the error): the largest |Y| against the distance d of the eye, and of a point light,
- * from the sphere's centre (log axis, 1.5 to 50), with the value at infinity; and below it Figure 5's error
- * surface with the eye at the page's eye distance. Both are computed in workers (a sweep takes from
- * 0.1 s to several seconds) and coalesced by the redraw runner: a stale sweep is cancelled.
+ * fig=distance ("Finite eyes and lights"; the paper's remark after eq. 12): the largest |Y| against the
+ * distance of the eye and of a point light, and Figure 5's surface with the eye at a finite distance.
  */
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../figures/contract.ts';

@@ -1,10 +1,6 @@
 /**
- * Figure 5 (section "Pixel Errors When N Is Not Coplanar"): the error Y over all normals as a Plotly
- * surface, or as a heatmap one click away, following the page's one store ([L,E], r, f, N·L cut-off)
- * and linked to the spheres through the hover channel. Every update is a Plotly.react, merged while one
- * is in flight; after each drawn update the figure element gets data-revision and a `figure-drawn` event
- * whose detail holds the revision, the view, the settings drawn and how long computing, Plotly.react and
- * the next frame took (for tests and the benchmark).
+ * Figure 5 ("Pixel Errors When N Is Not Coplanar"): the error Y over all normals as a Plotly surface or a
+ * heatmap, linked to the spheres through the hover channel. Holds its shell, surface cache and drawing.
  */
 import type { PlotlyEvent, PlotlyGraphDiv, PlotlyStatic } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../figures/contract.ts';

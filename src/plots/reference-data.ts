@@ -1,5 +1,5 @@
 /**
- * The numbers of the physical-reference figure (issue 6, "Against a physical reference"; Hall's remark,
+ * The numbers of the physical-reference figure ("Against a physical reference"; Hall's remark,
  * quoted by the paper, that N·H follows Torrance–Sparrow more closely than R·E): the three lobes along two
  * great circles through H, and compareToReference's verdict. Everything from the math module.
  */
@@ -79,7 +79,7 @@ function extent(g: (x: number) => number, sign: 1 | -1, limit: number): number {
 }
 
 /**
- * Issue 6: the R.E, N.H and Beckmann lobes along one circle through H for [L,E], r and f, over the
+ * the R.E, N.H and Beckmann lobes along one circle through H for [L,E], r and f, over the
  * range where any of them reaches 1e-3 (padded by 10%), at 400 even samples and x = 0.
  */
 export function lobeProfile(kind: ProfileKind, le: number, r: number, f: number): LobeProfile {

@@ -1,5 +1,5 @@
 /**
- * fig=reference (issue 6, "Against a physical reference"; the paper's quotation of Hall that N·H follows
+ * fig=reference ("Against a physical reference"; the paper's quotation of Hall that N·H follows
  * Torrance–Sparrow more closely than R·E): the R.E lobe (R·E)^r, the N.H lobe (N·H)^{fr} and the Beckmann
  * lobe of matching roughness, each 1 at N = H, along the meridian through H and along the plane of L and E,
  * and compareToReference's measure of which is closer over the whole hemisphere.

@@ -1,8 +1,6 @@
 /**
- * The three.js figures without WebGL 2: the exact sphere (fig=sphere), the lab's three spheres and
- * Figure 2's grid drawn on the CPU by cpu-sphere.ts, and Figure 3's meshes by cpu-mesh.ts, from the same
- * lighting as their WebGL versions, into 2-D canvases that redraw when a setting they show changes. Still
- * images: no dragging or hovering, and the lab shows the paper's three models only; a note says so.
+ * The three.js figures drawn on the CPU where the browser gives no WebGL 2 (the registry's fallback):
+ * the exact sphere, the lab, Figure 2 and Figure 3, from the same lighting as their WebGL versions.
  */
 import type { FigureView, MountFigure } from '../figures/contract.ts';
 import { EYE } from '../math/index.ts';

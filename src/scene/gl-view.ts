@@ -1,8 +1,4 @@
-/**
- * What every three.js figure shares: one renderer on one canvas, drawing on demand (requests in a frame
- * merge into one draw; nothing is drawn while nothing changes), redrawing after a lost WebGL context is
- * restored, a test hook, and a dispose that frees the GPU objects the figure lists.
- */
+/** What every three.js figure shares: one renderer on one canvas, drawn on demand, and its dispose. */
 import type { BufferGeometry, Material, WebGLRenderer } from 'three';
 import type { FigureView } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';

@@ -1,5 +1,5 @@
 /**
- * The lab's `lobe` setting (issue 6, "Against a physical reference"): which three models the spheres
+ * The lab's `lobe` setting ("Against a physical reference"): which three models the spheres
  * show, the exposure of the physically based ones, their titles and captions, and each model's value at
  * a point, computed by the math module (src/math/reference.ts) for the readout.
  *

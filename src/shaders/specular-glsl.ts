@@ -28,7 +28,7 @@ export const MATH_GLSL = [
   blinnSpecular,
   pixelError,
   divergingColour,
-  // The physically based references of src/math/reference.ts (issue 6).
+  // The physically based references of src/math/reference.ts.
   pi,
   normalizedPhong,
   blinnPhongNormalization,

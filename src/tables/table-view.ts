@@ -1,8 +1,4 @@
-/**
- * Tables 1–3 live on the page: HTML tables computed by the math module, each cell with the paper's
- * printed value and the difference, Table 3's with where its extreme lies; Tables 2 and 3 follow f
- * (Table 3 has its own f control, bound to the page's one store). Each can be copied or downloaded as CSV.
- */
+/** Tables 1–3 as live HTML tables computed by the math module, beside the paper's printed values. */
 import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { Store } from '../state/store.ts';
 import { createControls } from '../ui/controls.ts';

@@ -6,7 +6,7 @@
  * holds the limit at [L,E] = 180°. The model and the two switches are compile-time defines, so each
  * program holds only the arithmetic it needs (software GPUs run both sides of a uniform branch).
  *
- * MODELs 3 to 7 are the physically based lobes of src/math/reference.ts (issue 6), drawn as radiance
+ * MODELs 3 to 7 are the physically based lobes of src/math/reference.ts, drawn as radiance
  * f_r·max(N·L, 0)·uExposure (a white light of irradiance uExposure), clipped at 1: 3 normalizedPhong,
  * 4 normalizedBlinnPhong 'brdf', 5 'brdf-approx', 7 cookTorrance with α = alphaFromBlinnExponent(f·r);
  * 6 is the signed difference threeJsBlinnPhong (f0 = 1) − 'brdf' in pixel levels, in the error's colours.

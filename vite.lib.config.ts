@@ -1,6 +1,6 @@
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
-import { libTypes } from './build/lib-types.ts';
+import { libTypes } from './vite-plugins/lib-types.ts';
 
 const entries = {
   index: resolve(import.meta.dirname, 'src/math/index.ts'),

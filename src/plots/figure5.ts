@@ -1,19 +1,15 @@
 /**
- * Figure 5 (section "Pixel Errors When N Is Not Coplanar"): the error Y over all normals as a Plotly
- * surface, or as a heatmap one click away, following the page's one store ([L,E], r, f, N·L cut-off)
- * and linked to the spheres through the hover channel. Every update is a Plotly.react, merged while one
- * is in flight; after each drawn update the figure element gets data-revision and a `figure-drawn` event
- * whose detail holds the revision, the view, the settings drawn and how long computing, Plotly.react and
- * the next frame took (for tests and the benchmark).
+ * Figure 5 ("Pixel Errors When N Is Not Coplanar"): the error Y over all normals as a Plotly surface or a
+ * heatmap, linked to the spheres through the hover channel. Holds its shell, surface cache and drawing.
  */
 import type { PlotlyEvent, PlotlyGraphDiv, PlotlyStatic } from 'plotly.js/lib/core';
-import type { FigureView, MountFigure } from '../embed/figure.ts';
+import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { ErrorSurface } from '../math/index.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { getHover, onHover, setHover, type HoverNormal } from '../ui/hover.ts';
 import { errorMessage, fmt } from '../ui/format.ts';
-import { showMessage } from '../ui/mount.ts';
+import { showMessage } from '../ui/message.ts';
 import {
   extremeLabel,
   heatmapLayout,
@@ -21,10 +17,11 @@ import {
   surfaceLayout,
   surfaceTraces,
   type Figure5Data,
-} from './figure5-spec.ts';
-import { createLatestRunner } from './latest.ts';
+} from './figure5-traces.ts';
+import { createRedrawRunner } from './redraw-runner.ts';
 import { hasWebGL } from '../ui/webgl.ts';
 import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
+import { plotShell } from './plot-shell.ts';
 import {
   computeSurface,
   errorAt,
@@ -43,9 +40,6 @@ type Kind = 'surface' | 'heatmap';
 /** Below this width (CSS px) Figure 5's 3-D view is laid out for a phone's column. */
 const NARROW_PX = 480;
 
-/** The settings that change what Figure 5 shows. */
-const RELEVANT: readonly ParamName[] = ['le', 'r', 'f', 'nl', 'view', 'theme'];
-
 /**
  * A surface redraw costs a few hundred ms of main-thread time on software WebGL (Plotly's GL work cannot
  * move to a worker; computing the surface takes 1–3 ms). So while a slider is dragged the surface redraws
@@ -60,7 +54,7 @@ function nextFrame(): Promise<void> {
 
 /** Figure 5's settings from the page state. */
 function surfaceParams(s: Readonly<State>): SurfaceParams {
-  return { le: s.le, r: s.r, f: s.f, nl: s.nl };
+  return { le: s.le, r: s.r, f: s.f, cutoff: s.cutoff };
 }
 
 /** The readout line for a hovered normal: φ, θ, N, ρ, ν and Y from the math module. */
@@ -79,31 +73,23 @@ function captionText(p: SurfaceParams, extreme: Figure5Data['extreme']): string 
   return (
     `Figure 5. Pixel errors Y = 255((R·E)^r − (N·H)^(f·r)) over the normals N(φ, θ), for ` +
     `[L,E] = ${p.le}°, r = ${p.r}, f = ${p.f} (n = ${fmt(p.f * p.r, 2)}), ` +
-    `${p.nl ? 'with' : 'no'} N·L ≤ 0 cut-off. Blue: N.H brighter; red: R.E brighter. ` +
+    `${p.cutoff ? 'with' : 'no'} N·L ≤ 0 cut-off. Blue: N.H brighter; red: R.E brighter. ` +
     `The marked extreme (maxPixelError): ${extremeLabel(extreme)}.`
   );
 }
 
-/** Mounts Figure 5 into `root`; `fixed` = 'heatmap' draws only the 2-D view (fig=heatmap). */
-async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<FigureView> {
-  const webgl = hasWebGL();
-  const figure = document.createElement('figure');
-  figure.className = 'plot-figure figure5';
+/** Figure 5's elements: the plot shell (plot-shell.ts) with a toolbar holding the view toggle. */
+function figure5Shell(root: HTMLElement, fixed: Kind | undefined, webgl: boolean) {
+  const shell = plotShell(root, 'figure5');
+  const gd = shell.graphs[0] as unknown as PlotlyGraphDiv;
   const toolbar = document.createElement('div');
   toolbar.className = 'plot-toolbar';
   const toggle = document.createElement('button');
   toggle.type = 'button';
   toggle.className = 'plot-toggle';
-  const gd = document.createElement('div') as unknown as PlotlyGraphDiv;
-  gd.className = 'plot-graph';
-  const readout = document.createElement('p');
-  readout.className = 'plot-readout';
-  readout.setAttribute('aria-live', 'polite');
-  readout.textContent = 'Hover the plot or a sphere to read a normal’s φ, θ, N, ρ, ν and Y.';
-  const caption = document.createElement('figcaption');
   if (!fixed) toolbar.append(toggle);
-  figure.append(toolbar, gd, readout, caption);
-  root.append(figure);
+  shell.figure.prepend(toolbar);
+  shell.status.textContent = 'Hover the plot or a sphere to read a normal’s φ, θ, N, ρ, ν and Y.';
   if (!webgl && fixed !== 'heatmap') {
     showMessage(
       toolbar,
@@ -112,20 +98,17 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     );
     toggle.disabled = true;
   }
+  return { ...shell, gd, toggle };
+}
+type Figure5Shell = ReturnType<typeof figure5Shell>;
 
-  const kindOf = (s: Readonly<State>): Kind => fixed ?? (webgl ? s.view : 'heatmap');
-  let Plotly: PlotlyStatic | null = null,
-    drawnKind: Kind | null = null;
-  let revision = 0;
+/** The traces' numbers for a state, recomputed only when a setting they depend on changed. */
+function surfaceCache(): (p: SurfaceParams, marker: HoverNormal | null) => Figure5Data {
   let surface: ErrorSurface | undefined;
   let arrays: { key: string; x: number[]; y: number[]; z: number[][] } | null = null;
   let hoverData: { le: number; rows: number[][][]; transposed: number[][][] } | null = null;
-  let marker: HoverNormal | null = null;
-  let failed = false;
-
-  /** The traces' numbers for `p`, recomputed only when a setting they depend on changed. */
-  const dataFor = (p: SurfaceParams): Figure5Data => {
-    const key = `${p.le}|${p.r}|${p.f}|${p.nl}`;
+  return (p, marker) => {
+    const key = `${p.le}|${p.r}|${p.f}|${p.cutoff}`;
     if (arrays?.key !== key) {
       surface = computeSurface(p, surface);
       arrays = { key, ...surfaceArrays(surface) };
@@ -145,94 +128,122 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       marker: marker && { ...marker, y: errorAt(marker.phiDeg, marker.thetaDeg, p) },
     };
   };
+}
 
-  // A phone's column (under NARROW_PX): the colour bar below, the camera further back (figure5-spec.ts);
-  // the figure redraws when its width crosses that, as a phone turns or an embedding frame resizes.
-  const isNarrow = () => gd.clientWidth > 0 && gd.clientWidth < NARROW_PX;
-  let drawnNarrow = false;
-  const widths = new ResizeObserver(() => {
-    if (drawnKind === 'surface' && isNarrow() !== drawnNarrow) runner.request();
+/** Publishes a hovered point of the plot on the hover channel (for the spheres). */
+function publishHover(e: PlotlyEvent): void {
+  const pt = e.points?.[0];
+  const at = pt && onSurface(Number(pt.x), Number(pt.y));
+  if (at) setHover({ ...at, source: 'surface' });
+}
+
+/**
+ * Figure 5's drawing: one Plotly.react of the state's view (surface or heatmap), then data-revision and a
+ * `figure-drawn` event whose detail holds the revision, the view, the settings and the timings.
+ */
+function figure5Drawing(ui: Figure5Shell, store: Store, kindOf: (s: Readonly<State>) => Kind) {
+  const dataFor = surfaceCache();
+  let Plotly: PlotlyStatic | null = null,
+    drawnKind: Kind | null = null,
+    drawnNarrow = false,
+    revision = 0;
+  const d = {
+    marker: null as HoverNormal | null,
+    // A phone's column (under NARROW_PX): the colour bar below, the camera further back (figure5-traces.ts).
+    isNarrow: () => ui.gd.clientWidth > 0 && ui.gd.clientWidth < NARROW_PX,
+    /** Whether the drawn surface was laid out for the other side of NARROW_PX. */
+    stale: () => drawnKind === 'surface' && d.isNarrow() !== drawnNarrow,
+    purge: () => void (Plotly && purgePlot(Plotly, ui.gd)),
+    async draw() {
+      const t0 = performance.now();
+      const s = store.get();
+      const kind = kindOf(s),
+        p = surfaceParams(s);
+      const data = dataFor(p, d.marker);
+      const computeMs = performance.now() - t0;
+      const colors = plotColors(ui.figure);
+      Plotly = kind === 'surface' ? await loadPlotly3d() : (Plotly ?? (await loadPlotly()));
+      // Switching views frees the other view's WebGL context at once.
+      if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, ui.gd);
+      drawnNarrow = d.isNarrow();
+      const traces = kind === 'surface' ? surfaceTraces(data, drawnNarrow) : heatmapTraces(data);
+      const layout = kind === 'surface' ? surfaceLayout(data, colors, drawnNarrow) : heatmapLayout(colors);
+      ui.gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
+      // The text first, so that Plotly sizes the plot to the space the text leaves (embedded figures).
+      ui.toggle.textContent = kind === 'surface' ? 'Show as a 2-D heatmap' : 'Show as a 3-D surface';
+      ui.caption.textContent = captionText(p, data.extreme);
+      const t1 = performance.now();
+      await Plotly.react(ui.gd, traces, layout, plotConfig());
+      const t2 = performance.now();
+      if (drawnKind !== kind) {
+        ui.gd.on('plotly_hover', publishHover);
+        ui.gd.on('plotly_unhover', () => setHover(null));
+      }
+      drawnKind = kind;
+      ui.figure.dataset.view = kind;
+      await nextFrame();
+      const timing = { computeMs, reactMs: t2 - t1, frameMs: performance.now() - t2 };
+      ui.figure.dataset.revision = String(++revision);
+      const detail = { revision, kind, ...p, ...timing };
+      ui.figure.dispatchEvent(new CustomEvent('figure-drawn', { bubbles: true, detail }));
+    },
+  };
+  return d;
+}
+
+/** The readout follows the hover channel; a normal hovered on a sphere is marked on the plot. */
+function followHover(
+  ui: Figure5Shell,
+  store: Store,
+  drawing: { marker: HoverNormal | null },
+  redraw: () => void,
+) {
+  const stop = onHover((h) => {
+    if (h) ui.status.textContent = readoutText(h, surfaceParams(store.get()));
+    if (h?.source === 'surface') return;
+    const next = h && onSurface(h.phiDeg, h.thetaDeg) ? h : null;
+    if (next === null && drawing.marker === null) return;
+    drawing.marker = next;
+    redraw();
   });
-  widths.observe(gd);
+  const initial = getHover();
+  if (initial?.source === 'sphere') drawing.marker = onSurface(initial.phiDeg, initial.thetaDeg) && initial;
+  return stop;
+}
 
-  const publish = (e: PlotlyEvent) => {
-    const pt = e.points?.[0];
-    const at = pt && onSurface(Number(pt.x), Number(pt.y));
-    if (at) setHover({ ...at, source: 'surface' });
-  };
-
-  const draw = async () => {
-    const t0 = performance.now();
-    const s = store.get();
-    const kind = kindOf(s),
-      p = surfaceParams(s);
-    const d = dataFor(p);
-    const computeMs = performance.now() - t0;
-    const colors = plotColors(figure);
-    Plotly = kind === 'surface' ? await loadPlotly3d() : (Plotly ?? (await loadPlotly()));
-    // Switching views frees the other view's WebGL context at once.
-    if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, gd);
-    const narrow = isNarrow();
-    drawnNarrow = narrow;
-    const traces = kind === 'surface' ? surfaceTraces(d, narrow) : heatmapTraces(d);
-    const layout = kind === 'surface' ? surfaceLayout(d, colors, narrow) : heatmapLayout(colors);
-    gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
-    // The text first, so that Plotly sizes the plot to the space the text leaves (embedded figures).
-    toggle.textContent = kind === 'surface' ? 'Show as a 2-D heatmap' : 'Show as a 3-D surface';
-    caption.textContent = captionText(p, d.extreme);
-    const t1 = performance.now();
-    await Plotly.react(gd, traces, layout, plotConfig());
-    const t2 = performance.now();
-    if (drawnKind !== kind) {
-      gd.on('plotly_hover', publish);
-      gd.on('plotly_unhover', () => setHover(null));
-    }
-    drawnKind = kind;
-    figure.dataset.view = kind;
-    await nextFrame();
-    const timing = { computeMs, reactMs: t2 - t1, frameMs: performance.now() - t2 };
-    figure.dataset.revision = String(++revision);
-    figure.dispatchEvent(
-      new CustomEvent('figure-drawn', { bubbles: true, detail: { revision, kind, ...p, ...timing } }),
-    );
-  };
-
-  const runner = createLatestRunner(
-    draw,
+/** Mounts Figure 5 into `root`; `fixed` = 'heatmap' draws only the 2-D view (fig=heatmap). */
+async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<FigureView> {
+  const webgl = hasWebGL();
+  const ui = figure5Shell(root, fixed, webgl);
+  const drawing = figure5Drawing(ui, store, (s) => fixed ?? (webgl ? s.view : 'heatmap'));
+  let failed = false;
+  const runner = createRedrawRunner(
+    () => drawing.draw(),
     (err) => {
       if (failed) return;
       failed = true;
-      if (Plotly) purgePlot(Plotly, gd);
-      gd.replaceChildren();
-      showMessage(gd, `Figure 5 could not be drawn: ${errorMessage(err)}`);
+      drawing.purge();
+      ui.gd.replaceChildren();
+      showMessage(ui.gd, `Figure 5 could not be drawn: ${errorMessage(err)}`);
       runner.dispose();
     },
     PACING,
   );
-
-  const showReadout = (h: HoverNormal | null) => {
-    if (h) readout.textContent = readoutText(h, surfaceParams(store.get()));
-  };
-  const stopHover = onHover((h) => {
-    showReadout(h);
-    if (h?.source === 'surface') return;
-    const next = h && onSurface(h.phiDeg, h.thetaDeg) ? h : null;
-    if (next === null && marker === null) return;
-    marker = next;
-    runner.request();
+  // The figure redraws when its width crosses NARROW_PX, as a phone turns or an embedding frame resizes.
+  const widths = new ResizeObserver(() => {
+    if (drawing.stale()) runner.request();
   });
-  const initial = getHover();
-  if (initial?.source === 'sphere') marker = onSurface(initial.phiDeg, initial.thetaDeg) && initial;
-  toggle.addEventListener('click', () => {
+  widths.observe(ui.gd);
+  const stopHover = followHover(ui, store, drawing, () => runner.request());
+  ui.toggle.addEventListener('click', () => {
     store.set({ view: store.get().view === 'surface' ? 'heatmap' : 'surface' });
   });
-
   runner.request();
   await runner.idle();
   let disposed = false;
   return {
-    update(_s, changed) {
-      if (!disposed && RELEVANT.some((n) => changed.has(n))) runner.request();
+    update() {
+      if (!disposed) runner.request();
     },
     dispose() {
       if (disposed) return;
@@ -240,14 +251,14 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       widths.disconnect();
       runner.dispose();
       stopHover();
-      if (Plotly) purgePlot(Plotly, gd);
-      figure.remove();
+      drawing.purge();
+      ui.figure.remove();
     },
   };
 }
 
 /** fig=surface: Figure 5 as a 3-D surface (or the heatmap when view=heatmap or without WebGL). */
-export const mountSurface: MountFigure = (root, store) => mount(root, store);
+export const mountFigure5: MountFigure = (root, store) => mount(root, store);
 
 /** fig=heatmap: Figure 5 as a 2-D heatmap with contours. */
 export const mountHeatmap: MountFigure = (root, store) => mount(root, store, 'heatmap');

@@ -1,12 +1,9 @@
-/**
- * What every three.js figure shares: one renderer on one canvas, drawing on demand (requests in a frame
- * merge into one draw; nothing is drawn while nothing changes), redrawing after a lost WebGL context is
- * restored, a test hook, and a dispose that frees the GPU objects the figure lists.
- */
+/** What every three.js figure shares: one renderer on one canvas, drawn on demand, and its dispose. */
 import type { BufferGeometry, Material, WebGLRenderer } from 'three';
-import type { FigureView } from '../embed/figure.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { FigureView } from '../figures/contract.ts';
+import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
+import { onNextFrame } from '../ui/frame.ts';
 import { exposeForTests, type DebugHandle } from './debug.ts';
 import { beginFrame, createRenderer } from './renderer.ts';
 
@@ -40,18 +37,18 @@ export interface GlViewOptions {
 export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlView {
   const renderer = createRenderer(canvas, o.preserveDrawingBuffer);
   let frames = 0,
-    raf = 0,
     disposed = false;
   const cleanups: (() => void)[] = [];
   const draw = () => {
-    raf = 0;
     if (disposed) return;
+    frame.cancel();
     beginFrame(renderer);
     o.draw(renderer);
     frames++;
   };
+  const frame = onNextFrame(draw);
   const request = () => {
-    if (!disposed && raf === 0) raf = requestAnimationFrame(draw);
+    if (!disposed) frame.request();
   };
   canvas.addEventListener('webglcontextrestored', request);
   const view: GlView = {
@@ -66,7 +63,7 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
     dispose() {
       if (disposed) return;
       disposed = true;
-      cancelAnimationFrame(raf);
+      frame.cancel();
       canvas.removeEventListener('webglcontextrestored', request);
       for (const fn of cleanups) fn();
       for (const g of o.resources.geometries) g.dispose();
@@ -88,14 +85,13 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
 
 /**
  * The end of a resizable figure's mount (Figure 2, Figure 3): applies the state, sizes the canvas and draws
- * now; then redraws when `root` resizes (`resize` returns whether the size changed) or a setting in `used`
- * changes, and stops watching the size on dispose.
+ * now; then redraws when `root` resizes (`resize` returns whether the size changed) or on an update, and
+ * stops watching the size on dispose.
  */
 export function runResizableView(
   view: GlView,
   root: HTMLElement,
   store: Store,
-  used: readonly ParamName[],
   apply: (s: Readonly<State>) => void,
   resize: () => boolean,
 ): Promise<FigureView> {
@@ -108,8 +104,8 @@ export function runResizableView(
   resize();
   view.draw();
   return Promise.resolve({
-    update(s, changed) {
-      if (view.disposed || !used.some((n) => changed.has(n))) return;
+    update(s) {
+      if (view.disposed) return;
       apply(s);
       view.request();
     },

@@ -2,9 +2,15 @@
  * The one parameter table: name, default, range, step and unit of every setting. The controls, the URL
  * and the views all read it; nothing else holds a default or a range.
  */
+import { FIGURE_NAMES } from '../figures/names.ts';
+
+/** A setting's URL key, where it differs from its name in the code. */
+interface UrlKey {
+  url?: string;
+}
 
 /** A number setting: clamped to [min, max], snapped to `step` by the controls (not by the URL). */
-export interface NumberParam {
+export interface NumberParam extends UrlKey {
   kind: 'number';
   label: string;
   default: number;
@@ -16,14 +22,14 @@ export interface NumberParam {
 }
 
 /** An on/off setting, written 0 or 1 in the URL. */
-export interface BooleanParam {
+export interface BooleanParam extends UrlKey {
   kind: 'boolean';
   label: string;
   default: boolean;
 }
 
 /** A setting with a fixed set of values. */
-export interface ChoiceParam<T extends string = string> {
+export interface ChoiceParam<T extends string = string> extends UrlKey {
   kind: 'choice';
   label: string;
   default: T;
@@ -31,26 +37,6 @@ export interface ChoiceParam<T extends string = string> {
 }
 
 export type Param = NumberParam | BooleanParam | ChoiceParam;
-
-/** Every figure `fig=` can name, in the article's order. */
-export const FIGURES = [
-  'lab',
-  'sphere',
-  'grid',
-  'quadrics',
-  'surface',
-  'heatmap',
-  'table1',
-  'table2',
-  'table3',
-  'fcurve',
-  'table2curve',
-  'bestf',
-  'distance',
-  'reference',
-  'identity',
-] as const;
-export type FigureName = (typeof FIGURES)[number];
 
 /** Every setting, with Figure 5's defaults: [L,E] = 90°, r = 10, f = 4, no N·L cut-off. */
 export const PARAMS = {
@@ -65,7 +51,8 @@ export const PARAMS = {
   },
   r: { kind: 'number', label: 'r (R.E exponent)', default: 10, min: 0, max: 1000, step: 0.5, unit: '' },
   f: { kind: 'number', label: 'f (n = f·r)', default: 4, min: 0, max: 16, step: 0.05, unit: '' },
-  nl: { kind: 'boolean', label: 'N·L ≤ 0 cut-off', default: false },
+  // The URL keeps the paper's `nl` for the N·L ≤ 0 cut-off.
+  cutoff: { kind: 'boolean', label: 'N·L ≤ 0 cut-off', default: false, url: 'nl' },
   eye: { kind: 'choice', label: 'eye', default: 'inf', choices: ['inf', 'near'] },
   eyeDist: { kind: 'number', label: 'eye distance', default: 5, min: 1.5, max: 20, step: 0.1, unit: '' },
   az: { kind: 'number', label: 'light azimuth', default: 0, min: -180, max: 180, step: 1, unit: '°' },
@@ -90,7 +77,7 @@ export const PARAMS = {
   },
   theme: { kind: 'choice', label: 'theme', default: 'auto', choices: ['auto', 'light', 'dark'] },
   view: { kind: 'choice', label: 'Figure 5 view', default: 'surface', choices: ['surface', 'heatmap'] },
-  fig: { kind: 'choice', label: 'figure', default: 'sphere', choices: FIGURES },
+  fig: { kind: 'choice', label: 'figure', default: 'sphere', choices: FIGURE_NAMES },
 } as const satisfies Record<string, Param>;
 
 export type ParamName = keyof typeof PARAMS;
@@ -111,4 +98,10 @@ export function defaultState(): State {
   const s = {} as Record<string, unknown>;
   for (const [name, p] of Object.entries(PARAMS)) s[name] = p.default;
   return s as State;
+}
+
+/** The key of parameter `name` in a URL (`nl` for the cut-off; otherwise its name). */
+export function urlKey(name: ParamName): string {
+  const p: Param = PARAMS[name];
+  return p.url ?? name;
 }

@@ -47,7 +47,9 @@ export const HELP = `Usage: npm run -s tables -- [--json] [--rho a,b,...] [--r a
 Prints Fisher & Woo's Tables 1-3 ("R.E versus N.H Specular Highlights", Graphics Gems IV),
 computed by src/math, as Markdown laid out as in the paper, or as JSON.
 
-Options (a list is comma-separated numbers; "--r 5,10" and "--r=5,10" both work):
+Options (a list is comma-separated numbers, printed in ascending order whatever order they are
+given in; "--r 5,10" and "--r=5,10" both work; a number is plain decimal, such as 5, 0.5, .5, 1e2,
+with no spaces around it, the same rule for every list and for --f):
   --rho a,b,...  rows of Tables 1 and 2, rho in degrees, 0 <= rho < 180
                  (default 5,20,40,60,80,85,87,89,89.5,89.9 for Table 1 and
                   10,20,30,40,50,60,70,80,85 for Table 2)
@@ -57,7 +59,7 @@ Options (a list is comma-separated numbers; "--r 5,10" and "--r=5,10" both work)
   --le a,b,...   columns of Table 3, the angle [L,E] in degrees, 0 <= le <= 180
                  (default 0,30,60,90,120,150,180)
   --f x          the factor f of Tables 2 and 3 (N.H exponent = f*r), 0 <= f <= ${MAX_F} (default 4)
-  --json         print one JSON object shaped like shared/paper/published-tables.json:
+  --json         print one JSON object shaped like src/data/published-tables.json:
                  {table1: {rho_deg, f}, table2: {r, rho_deg, error, f},
                   table3: {r, le_deg, max_error, phi_deg, theta_deg, f}},
                  error[i][j] for rho_deg[i], r[j]; max_error[i][j] for r[i], le_deg[j]
@@ -70,14 +72,19 @@ Exit status: 0 on success, 2 on a bad argument (one line on stderr naming it and
 1 if a computed value is not a pixel error (NaN or beyond ±255: a bug, never printed as a table).
 Use "npm run -s" (or npx tsx) to keep npm's banner out of the JSON.`;
 
-/** Plain decimal syntax: no hex, no "Infinity" or "NaN", no empty string (Number() accepts those). */
+/**
+ * Plain decimal syntax, the whole text: no hex, no "Infinity" or "NaN", no empty string and no
+ * surrounding whitespace (Number() accepts all of those).
+ */
 const NUMBER = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?$/;
 
 /** `text` as a number in `range`, or an error naming `flag` and the text. */
 function parseNumber(flag: string, text: string, range: Range): number | string {
-  const t = text.trim();
-  if (!NUMBER.test(t)) return `${flag}: ${JSON.stringify(text)} is not a number`;
-  const v = Number(t) + 0; // + 0 turns −0 into 0
+  if (!NUMBER.test(text)) {
+    const hint = text.trim() !== text && NUMBER.test(text.trim()) ? ' (no spaces around a number)' : '';
+    return `${flag}: ${JSON.stringify(text)} is not a number${hint}`;
+  }
+  const v = Number(text) + 0; // + 0 turns −0 into 0
   if (!Number.isFinite(v)) return `${flag}: ${JSON.stringify(text)} is not a finite number`;
   if (v < range.min || (range.maxOpen ? v >= range.max : v > range.max)) {
     const bounds = `[${range.min}, ${range.max}${range.maxOpen ? ')' : ']'}`;
@@ -86,7 +93,7 @@ function parseNumber(flag: string, text: string, range: Range): number | string 
   return v;
 }
 
-/** A comma-separated list of numbers in `range`, or an error. */
+/** A comma-separated list of numbers in `range`, sorted ascending, or an error. */
 function parseList(flag: string, text: string, range: Range): number[] | string {
   if (text.trim() === '') return `${flag}: ${JSON.stringify(text)} is an empty list`;
   const items = text.split(',');
@@ -97,7 +104,7 @@ function parseList(flag: string, text: string, range: Range): number[] | string 
     if (typeof v === 'string') return v;
     values.push(v);
   }
-  return values;
+  return values.sort((a, b) => a - b);
 }
 
 /** Parses the arguments after the script name. -h/--help anywhere wins over everything else. */

@@ -1,5 +1,5 @@
 /**
- * Tables 1–3 as JSON in the shape of shared/paper/published-tables.json. JSON has no infinity, so
+ * Tables 1–3 as JSON in the shape of src/data/published-tables.json. JSON has no infinity, so
  * Table 1's f for ρ ≥ 90° (Infinity) is written as the string "Infinity" rather than null.
  * Rows of numbers stay on one line, so the output reads like the published file. Pure.
  */

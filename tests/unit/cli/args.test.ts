@@ -46,10 +46,16 @@ describe('parseArgs: good arguments', () => {
     });
   });
 
-  it('accepts decimal forms, exponents, spaces around items, and turns -0 into 0', () => {
-    expect(ok(['--r', ' 5 , .5,1e2,2.,+3']).r).toEqual([5, 0.5, 100, 2, 3]);
+  it('accepts decimal forms and exponents, and turns -0 into 0', () => {
+    expect(ok(['--r', '5,.5,1e2,2.,+3']).r).toEqual([0.5, 2, 3, 5, 100]);
     const f = ok(['--f', '-0']).f;
     expect(Object.is(f, 0)).toBe(true);
+  });
+
+  it('sorts every list ascending, whatever order it is given in', () => {
+    expect(ok(['--r', '5,10,0.5']).r).toEqual([0.5, 5, 10]);
+    expect(ok(['--rho', '80,10,45']).rho).toEqual([10, 45, 80]);
+    expect(ok(['--le=180,0,90']).le).toEqual([0, 90, 180]);
   });
 
   it('accepts the edges of each range', () => {
@@ -98,6 +104,19 @@ describe('parseArgs: bad arguments give one line naming the argument and the val
     [['-r', '5'], 'unknown argument "-r" (see --help)'],
     [['5,10'], 'unknown argument "5,10" (see --help)'],
   ])('%j → %s', (argv, message) => {
+    expect(bad(argv)).toBe(message);
+  });
+
+  it.each([
+    [['--r', ' 5'], '--r: " 5" is not a number (no spaces around a number)'],
+    [['--r', '5 '], '--r: "5 " is not a number (no spaces around a number)'],
+    [['--r', '5, 10'], '--r: " 10" is not a number (no spaces around a number)'],
+    [['--rho', '10 ,20'], '--rho: "10 " is not a number (no spaces around a number)'],
+    [['--le=\t90'], '--le: "\\t90" is not a number (no spaces around a number)'],
+    [['--f', ' 4'], '--f: " 4" is not a number (no spaces around a number)'],
+    [['--f', '4\n'], '--f: "4\\n" is not a number (no spaces around a number)'],
+    [['--r', '1 0'], '--r: "1 0" is not a number'],
+  ])('whitespace around or inside a number is refused, as for every number: %j', (argv, message) => {
     expect(bad(argv)).toBe(message);
   });
 

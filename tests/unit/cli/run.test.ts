@@ -1,3 +1,5 @@
+import { existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { run } from '../../../src/cli/run.ts';
 import { tablesJson } from '../../../src/cli/json.ts';
@@ -19,6 +21,43 @@ describe('run (the command, in process)', () => {
     expect(res.stdout).toMatch(/^Usage: /);
     expect(res.stdout).toContain('"Infinity"');
     for (const flag of ['--json', '--rho', '--r', '--le', '--f']) expect(res.stdout).toContain(flag);
+  });
+
+  it('--help names the published tables by a path a clone has, and says lists are sorted', () => {
+    const help = run(['--help']).stdout;
+    const named = /[\w./-]*published-tables\.json/.exec(help)?.[0];
+    expect(named).toBe('src/data/published-tables.json');
+    expect(existsSync(fileURLToPath(new URL(`../../../${named}`, import.meta.url)))).toBe(true);
+    expect(help).toMatch(/ascending order/);
+  });
+
+  it("an unsorted --r gets its columns sorted, so the title's range matches them", () => {
+    const res = run(['--r', '5,10,0.5', '--rho', '10']);
+    expect(res.code).toBe(0);
+    expect(res.stdout).toContain('Table 2. Pixel value errors for r from 0.5 to 10, coplanar LNE');
+    const header = res.stdout.split('\n').find((l) => l.startsWith('| ρ (deg.) \\ r'));
+    expect(
+      header
+        ?.split('|')
+        .map((c) => c.trim())
+        .filter(Boolean)
+        .slice(1),
+    ).toEqual(['0.5', '5', '10']);
+    const t = JSON.parse(run(['--json', '--r', '5,10,0.5']).stdout) as ReturnType<typeof computeTables>;
+    expect(t.table2.r).toEqual([0.5, 5, 10]);
+    expect(t.table3.r).toEqual([0.5, 5, 10]);
+  });
+
+  it("refuses --r ' 5' with exit 2, like any other malformed number", () => {
+    for (const argv of [
+      ['--r', ' 5'],
+      ['--r', 'x5'],
+    ]) {
+      const res = run(argv);
+      expect(res.code).toBe(2);
+      expect(res.stdout).toBe('');
+      expect(res.stderr).toMatch(/^tables: --r: ".*" is not a number/);
+    }
   });
 
   it('uses the paper axes by default and applies --rho to Tables 1 and 2, --r to Tables 2 and 3', () => {

@@ -3,8 +3,15 @@ import { defineConfig } from 'vite';
 import { articleHtml } from './build/article-html.ts';
 import { plotlySource } from './build/plotly-source.ts';
 
+/** Whether `npm run dev` has a desktop to open a browser on; without one it only prints the URL. */
+const desktop =
+  process.platform === 'darwin' ||
+  process.platform === 'win32' ||
+  Boolean(process.env.DISPLAY || process.env.WAYLAND_DISPLAY);
+
 export default defineConfig({
   base: './',
+  server: { open: desktop },
   plugins: [articleHtml(), plotlySource()],
   build: {
     target: 'es2022',

@@ -1,25 +1,27 @@
 import { defineConfig } from 'vitest/config';
 
+/** The browser projects' shared settings: one built site and one Chromium for the whole run. */
+const browserProject = {
+  globalSetup: ['tests/support/global-setup.ts'],
+  testTimeout: 120_000,
+  hookTimeout: 120_000,
+  fileParallelism: false,
+};
+
 export default defineConfig({
   test: {
+    reporters: ['default', './tests/support/slowest-files.ts'],
     projects: [
       {
         test: {
           name: 'unit',
-          include: ['tests/unit/**/*.test.ts'],
-          setupFiles: ['tests/unit/fast-check-seed.ts'],
+          include: ['tests/**/*.test.ts'],
+          exclude: ['tests/**/*.browser.test.ts', 'tests/**/*.soak.test.ts', '**/node_modules/**'],
+          setupFiles: ['tests/support/fast-check-seed.ts'],
         },
       },
-      {
-        test: {
-          name: 'browser',
-          include: ['tests/browser/**/*.test.ts'],
-          globalSetup: ['tests/browser/global-setup.ts'],
-          testTimeout: 120_000,
-          hookTimeout: 120_000,
-          fileParallelism: false,
-        },
-      },
+      { test: { name: 'browser', include: ['tests/**/*.browser.test.ts'], ...browserProject } },
+      { test: { name: 'soak', include: ['tests/**/*.soak.test.ts'], ...browserProject } },
     ],
   },
 });

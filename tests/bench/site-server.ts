@@ -5,7 +5,7 @@
 import { readdirSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { build, preview } from 'vite';
-import { launch, type Browser } from '../browser/browser.ts';
+import { launch, type Browser } from '../support/browser.ts';
 
 const ROOT = join(import.meta.dirname, '..', '..');
 

@@ -1,0 +1,92 @@
+import { describe, expect, it } from 'vitest';
+import { createLatestRunner } from '../../src/plots/latest.ts';
+
+/** A draw that waits until released, recording the state it read when it started. */
+function gatedDraw(read: () => number) {
+  const seen: number[] = [];
+  let release: (() => void) | null = null;
+  const draw = () =>
+    new Promise<void>((resolve) => {
+      seen.push(read());
+      release = resolve;
+    });
+  return { seen, draw, release: () => release?.() };
+}
+
+const tick = () => new Promise((r) => setTimeout(r, 0));
+
+describe('createLatestRunner (busy flag merging requests)', () => {
+  it('merges requests made during a draw into one more draw of the newest state', async () => {
+    let state = 0;
+    const g = gatedDraw(() => state);
+    const runner = createLatestRunner(g.draw, () => {});
+    runner.request();
+    for (state = 1; state <= 5; state++) runner.request();
+    state = 5;
+    g.release();
+    await tick();
+    g.release();
+    await runner.idle();
+    expect(g.seen).toEqual([0, 5]);
+  });
+
+  it('sends errors to onError and keeps going', async () => {
+    const errors: unknown[] = [];
+    let n = 0;
+    const runner = createLatestRunner(
+      () => (++n === 1 ? Promise.reject(new Error('boom')) : Promise.resolve()),
+      (e) => errors.push(e),
+    );
+    runner.request();
+    await runner.idle();
+    runner.request();
+    await runner.idle();
+    expect(errors).toHaveLength(1);
+    expect(n).toBe(2);
+  });
+
+  it('draws nothing after dispose, and idle still resolves', async () => {
+    let n = 0;
+    const runner = createLatestRunner(
+      () => Promise.resolve(void n++),
+      () => {},
+    );
+    runner.dispose();
+    runner.request();
+    await runner.idle();
+    expect(n).toBe(0);
+  });
+
+  it('with pacing, draws a lone request at once but holds a drag until it pauses', async () => {
+    let t = 0;
+    const sleeps: number[] = [];
+    const drawsAt: number[] = [];
+    const runner = createLatestRunner(
+      () => Promise.resolve(void drawsAt.push(t)),
+      () => {},
+      {
+        quietMs: 150,
+        maxWaitMs: 750,
+        now: () => t,
+        sleep: (ms) => {
+          sleeps.push(ms);
+          t += ms;
+          return Promise.resolve();
+        },
+      },
+    );
+    t = 1000;
+    runner.request();
+    await runner.idle();
+    expect(drawsAt).toEqual([1000]);
+    t = 1040; // 40 ms after the last draw: part of a drag
+    runner.request();
+    await runner.idle();
+    expect(drawsAt).toEqual([1000, 1190]);
+    expect(sleeps).toEqual([150]);
+    t = 5000; // long after: a lone change again
+    runner.request();
+    await runner.idle();
+    expect(drawsAt.at(-1)).toBe(5000);
+  });
+});

@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
 
 /** The browser projects' shared settings: one built site and one Chromium for the whole run. */
@@ -5,11 +6,13 @@ const browserProject = {
   globalSetup: ['tests/support/global-setup.ts'],
   testTimeout: 120_000,
   hookTimeout: 120_000,
-  fileParallelism: false,
 };
 
 export default defineConfig({
   test: {
+    // Vitest's default (one worker fewer than cores) is one worker on a 2-core machine, which runs every
+    // file in turn; the browser files spend much of their time waiting on Chromium, so run two at a time.
+    maxWorkers: Math.max(2, availableParallelism() - 1),
     reporters: ['default', './tests/support/slowest-files.ts'],
     projects: [
       {
@@ -18,6 +21,8 @@ export default defineConfig({
           include: ['tests/**/*.test.ts'],
           exclude: ['tests/**/*.browser.test.ts', 'tests/**/*.soak.test.ts', '**/node_modules/**'],
           setupFiles: ['tests/support/fast-check-seed.ts'],
+          // Some files build or type-check a consumer (seconds alone, far longer on a loaded machine).
+          testTimeout: 60_000,
         },
       },
       { test: { name: 'browser', include: ['tests/**/*.browser.test.ts'], ...browserProject } },

@@ -149,23 +149,30 @@ export async function findChromium(): Promise<FoundChromium> {
 }
 
 /** Runs `start` with the Chromium found, turning a launch failure into the one-paragraph message. */
-async function withChromium<T>(start: (path: string) => Promise<T>): Promise<T> {
+async function withChromium<T>(start: (path: string, found: FoundChromium) => Promise<T>): Promise<T> {
   const found = await findChromium();
   try {
-    return await start(found.path);
+    return await start(found.path, found);
   } catch (e) {
-    const why = (e instanceof Error ? e.message : String(e)).split('\n').slice(0, 6).join(' ');
+    // Playwright's first line, and what the browser itself wrote on stderr (e.g. a missing library).
+    // eslint-disable-next-line no-control-regex -- Playwright colours its message
+    const lines = (e instanceof Error ? e.message : String(e)).replace(/\x1b\[\d+m/g, '').split('\n');
+    const stderr = lines.filter((l) => l.includes('[err]')).map((l) => l.replace(/^.*\[err\]\s*/, ''));
+    const why = [...new Set([lines[0], ...stderr])].slice(0, 3).join('; ');
     throw new Error(noChromiumMessage(`${found.path} (${found.source}) did not start: ${why}`), {
       cause: e,
     });
   }
 }
 
-/** Starts one headless Chromium that test files connect to (see connect); returns it. */
-export function launchServer() {
-  return withChromium((executablePath) =>
-    chromium.launchServer({ executablePath, headless: true, args: CHROMIUM_ARGS }),
-  );
+/** Starts one headless Chromium that test files connect to (see connect); returns it and where it came from. */
+export async function launchServer() {
+  let found: FoundChromium | undefined;
+  const server = await withChromium((executablePath, from) => {
+    found = from;
+    return chromium.launchServer({ executablePath, headless: true, args: CHROMIUM_ARGS });
+  });
+  return { server, found: found as FoundChromium };
 }
 
 /** A browser session: its context, and a function that closes it (and removes what it left). */

@@ -19,7 +19,8 @@ declare module 'vitest' {
 }
 
 export default async function setup(project: TestProject): Promise<() => Promise<void>> {
-  const chromium = await launchServer();
+  const { server: chromium, found } = await launchServer();
+  console.log(`browser tests: ${found.path} (${found.source}); CHROMIUM=/path/to/chrome picks another`);
   const outDir = mkdtempSync(join(tmpdir(), 'renh-site-'));
   try {
     await build({

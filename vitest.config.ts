@@ -26,7 +26,16 @@ export default defineConfig({
         },
       },
       { test: { name: 'browser', include: ['tests/**/*.browser.test.ts'], ...browserProject } },
-      { test: { name: 'soak', include: ['tests/**/*.soak.test.ts'], ...browserProject } },
+      {
+        // One soak file at a time, each given minutes: they measure memory over hundreds of changes.
+        test: {
+          name: 'soak',
+          include: ['tests/**/*.soak.test.ts'],
+          ...browserProject,
+          testTimeout: 600_000,
+          fileParallelism: false,
+        },
+      },
     ],
   },
 });

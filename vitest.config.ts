@@ -1,22 +1,38 @@
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vitest/config';
+
+/** The browser projects' shared settings: one built site and one Chromium for the whole run. */
+const browserProject = {
+  globalSetup: ['tests/support/global-setup.ts'],
+  testTimeout: 120_000,
+  hookTimeout: 120_000,
+};
 
 export default defineConfig({
   test: {
+    // Vitest's default (one worker fewer than cores) is one worker on a 2-core machine, which runs every
+    // file in turn; the browser files spend much of their time waiting on Chromium, so run two at a time.
+    maxWorkers: Math.max(2, availableParallelism() - 1),
+    reporters: ['default', './tests/support/slowest-files.ts'],
     projects: [
       {
         test: {
           name: 'unit',
-          include: ['tests/unit/**/*.test.ts', 'tests/scripts/**/*.test.ts', 'tests/package/**/*.test.ts', 'tests/glsl/**/*.test.ts'],
-          setupFiles: ['tests/unit/fast-check-seed.ts'],
+          include: ['tests/**/*.test.ts'],
+          exclude: ['tests/**/*.browser.test.ts', 'tests/**/*.soak.test.ts', '**/node_modules/**'],
+          setupFiles: ['tests/support/fast-check-seed.ts'],
+          // Some files build or type-check a consumer (seconds alone, far longer on a loaded machine).
+          testTimeout: 60_000,
         },
       },
+      { test: { name: 'browser', include: ['tests/**/*.browser.test.ts'], ...browserProject } },
       {
+        // One soak file at a time, each given minutes: they measure memory over hundreds of changes.
         test: {
-          name: 'browser',
-          include: ['tests/browser/**/*.test.ts'],
-          globalSetup: ['tests/browser/global-setup.ts'],
-          testTimeout: 120_000,
-          hookTimeout: 120_000,
+          name: 'soak',
+          include: ['tests/**/*.soak.test.ts'],
+          ...browserProject,
+          testTimeout: 600_000,
           fileParallelism: false,
         },
       },

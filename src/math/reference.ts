@@ -11,7 +11,7 @@
  * Blinn exponent ↔ roughness: n = 2/α² − 2 (Walter et al. 2007, eq. 34 side note), which matches the peak
  * D(1) = 1/(πα²) of Beckmann with the peak (n + 2)/(2π) of the normalised Blinn–Phong distribution.
  *
- * Normalisations, each verified by quadrature in tests/unit/beyond-math/reference.test.ts:
+ * Normalisations, each verified by quadrature in tests/math/reference.test.ts:
  *  - normalizedPhong, (r + 2)/(2π)·max(R·E, 0)^r: the "modified Phong" BRDF (Lewis 1994; Lafortune and
  *    Willems 1994). Its albedo ∫ f (N·L) dω_L is exactly 1 for E = N and below 1 for oblique E (the lobe
  *    is tilted, cut by the horizon, and weighted by N·L < 1). (r + 1)/(2π) would instead normalise the

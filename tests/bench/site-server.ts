@@ -1,11 +1,11 @@
 /**
  * The built site for the browser benchmarks: dist/ rebuilt only when a source is newer, served by
- * `vite preview` on a free loopback port, with headless Chromium (tests/browser/browser.ts).
+ * `vite preview` on a free loopback port, with headless Chromium (tests/support/browser.ts).
  */
 import { readdirSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { build, preview } from 'vite';
-import { launch, type Browser } from '../browser/browser.ts';
+import { launch, type Browser } from '../support/browser.ts';
 
 const ROOT = join(import.meta.dirname, '..', '..');
 

@@ -12,7 +12,8 @@ import { defaultState, type ParamName } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
-import { mountAll, showMessage } from './ui/mount.ts';
+import { mountAll } from './ui/mount.ts';
+import { showUrlNotes } from './ui/url-note.ts';
 
 /** The shared controls beside the article (fig, size and model belong to single embedded figures). */
 const CONTROL_PARAMS: ParamName[] = ['le', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist', 'theme'];
@@ -28,10 +29,8 @@ store.subscribe((s, changed) => {
   if (changed.has('theme')) showTheme(s.theme);
 });
 document.getElementById('controls')?.append(createControls(CONTROL_PARAMS, store, 'Settings').element);
-if (notes.length > 0) {
-  const host = document.getElementById('url-notes');
-  if (host) showMessage(host, `Note: ${notes.join('; ')}.`, 'figure-note');
-}
+const urlNotes = document.getElementById('url-notes');
+if (urlNotes) showUrlNotes(urlNotes, notes);
 bindScrubs(document, store);
 const docs = document.getElementById('embed-docs');
 if (docs) renderEmbedDocs(docs);

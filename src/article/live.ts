@@ -27,7 +27,7 @@ import type { Store } from '../state/store.ts';
 import { errorMessage, fmt } from '../ui/format.ts';
 
 /** A live number: the parameters it reads, how to compute its text, and whether that is slow (> 10 ms). */
-interface Live {
+export interface Live {
   reads: readonly ParamName[];
   text: (s: Readonly<State>) => string;
   slow?: boolean;
@@ -67,7 +67,8 @@ function peakNormal(s: Readonly<State>): Vec3 {
   return normalFromAngles([0, 0, 0], m.phiDeg, m.thetaDeg);
 }
 
-const LIVE: Record<string, Live> = {
+/** Every live number of the prose, by its data-live name. */
+export const LIVE: Readonly<Record<string, Live>> = {
   'max-error': { reads: ['le', 'r', 'f'], text: (s) => fixed(peak(s).value) },
   'max-phi': { reads: ['le', 'r', 'f'], text: (s) => deg(peak(s).phiDeg) },
   'max-theta': { reads: ['le', 'r', 'f'], text: (s) => deg(peak(s).thetaDeg) },
@@ -110,7 +111,11 @@ const LIVE: Record<string, Live> = {
   },
   'ref-ratio': {
     reads: ['le', 'r', 'f'],
-    text: (s) => fixed(compareToReference({ leDeg: s.le, r: s.r, f: s.f }).ratio, 1),
+    // With f·r = 0, (N·H)^0 = 1 everywhere: there is no N.H lobe (and no Blinn roughness) to compare.
+    text: (s) =>
+      s.f * s.r > 0
+        ? fixed(compareToReference({ leDeg: s.le, r: s.r, f: s.f }).ratio, 1)
+        : 'undefined (no N.H lobe at f·r = 0)',
     slow: true,
   },
   'surface-mean': { reads: ['le', 'r', 'f', 'nl'], text: (s) => fixed(stats(s).mean, 3), slow: true },

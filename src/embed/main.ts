@@ -1,11 +1,12 @@
 /**
  * The single-figure entry for iframes and docs: embed.html?fig=NAME&le=..&r=..&f=..&nl=0|1.
- * The URL is validated once (src/state/url.ts); corrections are shown as a note under the figure. The
+ * The URL is validated once (src/state/url.ts); corrections are shown as a one-line note under the figure. The
  * root gets data-ready="true" and a `ready` event once the figure is drawn (or its message shown).
  */
 import { parseParams } from '../state/url.ts';
 import { createStore } from '../state/store.ts';
-import { markReady, mountFigure, showMessage } from '../ui/mount.ts';
+import { markReady, mountFigure } from '../ui/mount.ts';
+import { showUrlNotes } from '../ui/url-note.ts';
 import { keyboardScrollable } from '../ui/scrollable.ts';
 import '../styles.css';
 import './embed.css';
@@ -17,7 +18,7 @@ if (root) {
   const body = document.createElement('div');
   body.className = 'figure-body';
   root.append(body);
-  if (notes.length > 0) showMessage(root, `Note: ${notes.join('; ')}.`, 'figure-note');
+  showUrlNotes(root, notes);
   // A frame smaller than the figure needs scrolls the figure (embed.css): then the keyboard can scroll it.
   const stopWatching = keyboardScrollable(body);
   void mountFigure(body, state.fig, createStore(state)).then((view) => {

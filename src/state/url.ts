@@ -1,8 +1,9 @@
 /**
  * The URL as a view of the state: parse and validate query parameters once, here. Bad values fall back
  * to the default and out-of-range numbers are clamped, each with a note for the reader; unknown
- * parameters (including `__proto__` and friends) are ignored with a note. Nothing from the URL is used
- * as a key: only the names in PARAMS are looked up.
+ * parameters (including `__proto__` and friends) are ignored with a note, and the well-known tracking
+ * parameters links pick up on their way (utm_*, fbclid, gclid, …) are ignored silently. Nothing from the
+ * URL is used as a key: only the names in PARAMS are looked up.
  */
 import { defaultState, PARAMS, type Param, type ParamName, type State } from './params.ts';
 
@@ -13,6 +14,13 @@ export interface ParsedParams {
 }
 
 const MAX_SHOWN = 40;
+
+/** How many notes the details of summariseNotes list; the rest are counted. */
+const MAX_LISTED = 20;
+
+/** Campaign and click-tracking keys that mail, ads and social sites append to links: not the reader's doing. */
+const TRACKING_KEY =
+  /^(utm_[\w.-]*|fbclid|gclid|gclsrc|dclid|gbraid|wbraid|msclkid|yclid|twclid|ttclid|igshid|li_fat_id|mc_cid|mc_eid|_ga|_gl|_hsenc|_hsmi|mkt_tok|oly_anon_id|oly_enc_id|vero_id|s_cid|ref_src)$/i;
 
 /** The text of a URL value, shortened and stripped of control characters, for a note. */
 function shown(raw: string): string {
@@ -68,6 +76,7 @@ export function parseParams(
   const notes: string[] = [];
   const seen = new Set<string>();
   for (const [key, raw] of new URLSearchParams(search)) {
+    if (TRACKING_KEY.test(key)) continue;
     if (!Object.hasOwn(PARAMS, key)) {
       notes.push(`unknown parameter "${shown(key)}" ignored`);
       continue;
@@ -87,6 +96,16 @@ export function parseParams(
     if (note) notes.push(note);
   }
   return { state, notes };
+}
+
+/** The notes of a URL as one line for the page (how many, and the first) and a bounded list for on demand. */
+export function summariseNotes(notes: readonly string[]): { line: string; details: string[] } {
+  const n = notes.length;
+  const line =
+    n === 1 ? `Note: ${notes[0]}.` : `Note: ${n} URL parameters corrected or ignored: ${notes[0] ?? ''}; …`;
+  const details = notes.slice(0, MAX_LISTED);
+  if (n > MAX_LISTED) details.push(`… and ${n - MAX_LISTED} more`);
+  return { line, details };
 }
 
 /** The query string for a state: only the parameters that differ from their defaults, in table order. */

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { defaultState, PARAMS, type ParamName } from '../../../src/state/params.ts';
-import { formatParams, parseParams } from '../../../src/state/url.ts';
+import { formatParams, parseParams, summariseNotes } from '../../../src/state/url.ts';
 
 describe('parseParams', () => {
   it('gives the defaults for an empty query', () => {
@@ -101,5 +101,29 @@ describe('formatParams', () => {
 
   it('limits itself to the names it is given', () => {
     expect(formatParams({ ...defaultState(), le: 10, size: 100 }, ['le'])).toBe('?le=10');
+  });
+});
+
+describe('tracking parameters and long URLs', () => {
+  it('ignores well-known tracking keys silently, and still notes other unknown keys', () => {
+    const tracking = 'utm_source=a&utm_medium=b&utm_x9=1&UTM_Campaign=c&fbclid=1&gclid=2&msclkid=3&_ga=4';
+    expect(parseParams(`${tracking}&le=10`)).toEqual({ state: { ...defaultState(), le: 10 }, notes: [] });
+    expect(parseParams('utm=1&utmsource=2&xfbclid=3').notes).toHaveLength(3);
+  });
+
+  it('summarises any number of notes in one line and a bounded list', () => {
+    const one = summariseNotes(['le="x" is not a number: using 90']);
+    expect(one).toEqual({
+      line: 'Note: le="x" is not a number: using 90.',
+      details: ['le="x" is not a number: using 90'],
+    });
+    const { notes } = parseParams(Array.from({ length: 5000 }, (_, i) => `k${i}=${'v'.repeat(8)}`).join('&'));
+    const many = summariseNotes(notes);
+    expect(many.line).toBe(
+      'Note: 5000 URL parameters corrected or ignored: unknown parameter "k0" ignored; …',
+    );
+    expect(many.details).toHaveLength(21);
+    expect(many.details.at(-1)).toBe('… and 4980 more');
+    expect(many.details.join('').length).toBeLessThan(2000);
   });
 });

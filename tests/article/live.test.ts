@@ -6,7 +6,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { LIVE } from '../../src/article/live.ts';
-import { defaultState, PARAMS, type ParamName, type State } from '../../src/state/params.ts';
+import { defaultState, PARAMS, type ParamName } from '../../src/state/params.ts';
 
 const SECTIONS = join(import.meta.dirname, '..', '..', 'src', 'article', 'sections');
 
@@ -44,7 +44,7 @@ describe('live numbers', () => {
   for (const name of read)
     for (const value of extremes(name))
       it(`${name}=${String(value)}: every live number has a value or a sentence`, () => {
-        const state = { ...defaultState(), [name]: value } as State;
+        const state = { ...defaultState(), [name]: value };
         const bad: string[] = [];
         for (const [key, live] of Object.entries(LIVE)) {
           let text: string;

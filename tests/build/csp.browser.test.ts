@@ -72,7 +72,7 @@ describe('Content-Security-Policy', () => {
       document.body.append(s);
     });
     // Reported twice: the header's policy and the <meta>'s both block it.
-    const inline = expect.stringMatching(/^script-src-elem inline /);
+    const inline: unknown = expect.stringMatching(/^script-src-elem inline /);
     await expect.poll(violations).toEqual([inline, inline]);
     expect(await page.evaluate(() => (window as unknown as { __ran?: number }).__ran)).toBeUndefined();
     expect(errors.some((e) => /Content Security Policy/.test(e))).toBe(true);

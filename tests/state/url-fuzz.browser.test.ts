@@ -50,7 +50,7 @@ function read(page: Page): Promise<Report> {
       }
       const note = document.querySelector('.url-note');
       const line = note?.querySelector('summary')?.textContent ?? '';
-      const count = !note ? 0 : (Number(/^Note: (\d+) URL parameters/.exec(line)?.[1] ?? 1));
+      const count = !note ? 0 : Number(/^Note: (\d+) URL parameters/.exec(line)?.[1] ?? 1);
       const body = document.querySelector('#figure > .figure-body');
       return {
         ran: ran in window,

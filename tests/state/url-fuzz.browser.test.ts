@@ -10,6 +10,7 @@ import { beforeAll, describe, expect, inject, it } from 'vitest';
 import { FIGURES } from '../../src/state/params.ts';
 import { FIGURE_TITLES } from '../../src/embed/catalog.ts';
 import { collectErrors, useBrowser } from '../browser/browser.ts';
+import { serveWithoutQuery } from '../support/long-url.ts';
 import { fuzzCases, INJECTED_ATTR, INJECTED_TAG, POLLUTED, RAN, type FuzzCase } from '../support/url-fuzz.ts';
 
 const N = Number(process.env.FUZZ_N ?? 200);
@@ -107,16 +108,8 @@ async function openTab(): Promise<Tab> {
     tab.dialogs++;
     void d.dismiss();
   });
-  // A 20 kB value makes a URL longer than a server takes (Node's 16 kB of headers): the browser keeps
-  // the URL, the server is asked for the page without its query, which only the page itself reads.
-  await page.route(
-    (u) => u.search !== '' && /\/(embed|index)\.html$/.test(u.pathname),
-    async (route) => {
-      const bare = new URL(route.request().url());
-      bare.search = '';
-      await route.fulfill({ response: await route.fetch({ url: bare.href }) });
-    },
-  );
+  // A 20 kB value makes a URL longer than a server takes.
+  await serveWithoutQuery(page);
   return tab;
 }
 

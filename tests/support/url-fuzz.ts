@@ -30,8 +30,12 @@ export const INJECTED_TAG = 'fuzz-injected';
 export const INJECTED_ATTR = 'data-fuzz-injected';
 export const POLLUTED = 'fuzzPolluted';
 
-/** Script and markup, as a value or a key. */
+/** Script and markup, as a value or a key (the short ones survive the notes' 40-character cut). */
 const PAYLOADS = [
+  `<img src=x onerror=${RAN}=1>`,
+  `<svg onload=${RAN}=1>`,
+  `<${INJECTED_TAG}>`,
+  `<b ${INJECTED_ATTR}>`,
   `<script>window.${RAN}=1</script>`,
   `"><img src=x onerror="window.${RAN}=1">`,
   `'><svg onload=window.${RAN}=1>`,

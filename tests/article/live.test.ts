@@ -43,20 +43,25 @@ describe('live numbers', () => {
 
   for (const name of read)
     for (const value of extremes(name))
-      it(`${name}=${String(value)}: every live number has a value or a sentence`, () => {
-        const state = { ...defaultState(), [name]: value };
-        const bad: string[] = [];
-        for (const [key, live] of Object.entries(LIVE)) {
-          let text: string;
-          try {
-            text = live.text(state);
-          } catch (err) {
-            text = `threw ${String(err)}`;
+      // r = 1000 makes the surface statistics and finite-eye searches slow (seconds on a loaded machine).
+      it(
+        `${name}=${String(value)}: every live number has a value or a sentence`,
+        { timeout: 120_000 },
+        () => {
+          const state = { ...defaultState(), [name]: value };
+          const bad: string[] = [];
+          for (const [key, live] of Object.entries(LIVE)) {
+            let text: string;
+            try {
+              text = live.text(state);
+            } catch (err) {
+              text = `threw ${String(err)}`;
+            }
+            if (!NUMBER.test(text) && !SENTENCE.test(text)) bad.push(`${key}: ${text}`);
           }
-          if (!NUMBER.test(text) && !SENTENCE.test(text)) bad.push(`${key}: ${text}`);
-        }
-        expect(bad).toEqual([]);
-      });
+          expect(bad).toEqual([]);
+        },
+      );
 
   it('f·r = 0 gives the reference ratio a sentence, not a number', () => {
     for (const patch of [{ r: 0 }, { f: 0 }])

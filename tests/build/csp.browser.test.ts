@@ -79,13 +79,30 @@ describe('Content-Security-Policy', () => {
     await page.close();
   });
 
-  it('both built pages carry it as a <meta>, and the README gives it as the header', async () => {
+  it('both built pages carry it as a <meta>, no font is inlined, and the README gives it as the header', async () => {
     for (const name of ['index.html', 'embed.html']) {
       const html = await (await fetch(new URL(name, inject('baseUrl')))).text();
       const meta = /<meta http-equiv="Content-Security-Policy" content="([^"]+)">/.exec(html)?.[1];
       expect(meta?.replaceAll('&#39;', "'")).toBe(CONTENT_SECURITY_POLICY);
       expect(html).not.toMatch(/<script(?![^>]*\bsrc=)[^>]*>/); // no inline script
     }
+    // Fonts are files (font-src 'self'), and the article still preloads the two it uses most.
+    const index = await (await fetch(new URL('index.html', inject('baseUrl')))).text();
+    for (const font of ['Main-Regular', 'Math-Italic'])
+      expect(index).toMatch(
+        new RegExp(`<link rel="preload" as="font" [^>]*href="./assets/KaTeX_${font}-[\\w-]+\\.woff2">`),
+      );
+    const sheets = [...index.matchAll(/<link rel="stylesheet" crossorigin href="([^"]+)">/g)].map(
+      (m) => m[1] ?? '',
+    );
+    const css = await Promise.all(
+      sheets.map(async (h) => (await fetch(new URL(h, inject('baseUrl')))).text()),
+    );
+    // KaTeX_Size3, the font small enough that Vite would inline it, is a file.
+    expect(css.join('\n')).toMatch(
+      /font-family:KaTeX_Size3;[^}]*src:url\(\.\/KaTeX_Size3-Regular-[\w-]+\.woff2\)/,
+    );
+    expect(css.join('\n')).not.toMatch(/url\(["']?data:/);
     const readme = readFileSync(join(import.meta.dirname, '..', '..', 'README.md'), 'utf8');
     expect(readme).toContain(`Content-Security-Policy: ${CONTENT_SECURITY_POLICY}`);
   });

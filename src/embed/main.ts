@@ -1,7 +1,8 @@
 /**
  * The single-figure entry for iframes and docs: embed.html?fig=NAME&le=..&r=..&f=..&nl=0|1.
- * The URL is validated once (src/state/url.ts); corrections are shown as a one-line note under the figure. The
- * root gets data-ready="true" and a `ready` event once the figure is drawn (or its message shown).
+ * The URL is validated once (src/state/url.ts); corrections are shown as a one-line note under the
+ * figure. The root gets data-ready="true" and a `ready` event once the figure is drawn (or its message
+ * shown).
  */
 import { parseParams } from '../state/url.ts';
 import { createStore } from '../state/store.ts';

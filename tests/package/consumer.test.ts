@@ -12,7 +12,7 @@ import { extname, join, normalize, sep } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import * as glsl from '../../src/glsl/index.ts';
 import * as math from '../../src/math/index.ts';
-import { launch } from '../browser/browser.ts';
+import { launch } from '../support/browser.ts';
 import {
   bundleInProject,
   installInTemp,

@@ -3,6 +3,8 @@ import type { FigureName, ParamName } from '../state/params.ts';
 
 /** Per figure: the URL parameters it follows (besides fig and theme, which every figure takes). */
 export const FIGURE_PARAMS: Record<FigureName, readonly ParamName[]> = {
+  vectors: ['le'],
+  normal: ['le'],
   lab: ['le', 'az', 'r', 'f', 'nl', 'eye', 'eyeDist', 'light', 'lightDist', 'lobe'],
   sphere: ['model', 'le', 'r', 'f', 'nl', 'size'],
   grid: ['r'],
@@ -22,6 +24,10 @@ export const FIGURE_PARAMS: Record<FigureName, readonly ParamName[]> = {
 
 /** What each figure shows, in a sentence. */
 export const FIGURE_TITLES: Record<FigureName, string> = {
+  vectors:
+    'Figure 1: the vectors L, N, E, R and H of the coplanar case, with ρ = [R,E], ν = [N,H] and the f of eq. 5 for that ρ',
+  normal:
+    'Figure 4: the hemisphere of normals in the paper’s frame, E = [0,0,1] and L in the xz-plane, with a normal’s angles φ from −x and θ from +y',
   lab: 'Sphere lab: unit spheres shaded with the R.E model, the N.H model and their signed difference, or (lab lobes) with energy-normalised lobes, three.js’s MeshPhongMaterial and Cook–Torrance',
   sphere: 'A unit sphere seen from +z, shaded with one specular model at the paper’s pixel scale',
   grid: 'Figure 2: spheres for [L,E] = 0°, 45°, 90°, 135° and 160°, rows R.E then N.H with f = 1, 2, 4 and 6',
@@ -49,6 +55,8 @@ export const FIGURE_TITLES: Record<FigureName, string> = {
  * figure to its size.
  */
 export const FIGURE_FRAMES: Record<FigureName, { width: number; height: number }> = {
+  vectors: { width: 640, height: 520 },
+  normal: { width: 640, height: 560 },
   lab: { width: 640, height: 600 },
   sphere: { width: 300, height: 300 },
   grid: { width: 640, height: 540 },

@@ -29,6 +29,8 @@ const orCpu =
 
 /** Each figure's loader: its module's mount, imported on first use. */
 export const FIGURE_LOADERS: Record<FigureName, () => Promise<MountFigure>> = {
+  vectors: () => import('../diagrams/figure1.ts').then((m) => m.mountVectors),
+  normal: () => import('../scene/figure4.ts').then((m) => m.mountNormal),
   lab: orCpu(() => import('../scene/lab.ts').then((m) => m.mount), 'mountLabCpu'),
   sphere: orCpu(() => import('../scene/sphere.ts').then((m) => m.mount), 'mountSphereCpu'),
   grid: orCpu(() => import('../scene/grid.ts').then((m) => m.mount), 'mountGridCpu'),

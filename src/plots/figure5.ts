@@ -66,7 +66,12 @@ function surfaceParams(s: Readonly<State>): SurfaceParams {
 /** The readout line for a hovered normal: φ, θ, N, ρ, ν and Y from the math module. */
 function readoutText(h: HoverNormal, p: SurfaceParams): string {
   const { n, rhoDeg, nuDeg } = normalInfo(h.phiDeg, h.thetaDeg, p.le);
-  const where = h.source === 'sphere' ? 'on a sphere' : 'on Figure 5';
+  const where = {
+    sphere: 'on a sphere',
+    surface: 'on Figure 5',
+    table: 'in Table 3',
+    figure4: 'on Figure 4',
+  }[h.source];
   return (
     `Hovered ${where}: φ = ${fmt(h.phiDeg, 1)}°, θ = ${fmt(h.thetaDeg, 1)}°, ` +
     `N = [${n.map((c) => fmt(c, 3)).join(', ')}], ρ = ${fmt(rhoDeg, 2)}°, ν = ${fmt(nuDeg, 2)}°, ` +
@@ -222,7 +227,8 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     runner.request();
   });
   const initial = getHover();
-  if (initial?.source === 'sphere') marker = onSurface(initial.phiDeg, initial.thetaDeg) && initial;
+  if (initial && initial.source !== 'surface')
+    marker = onSurface(initial.phiDeg, initial.thetaDeg) && initial;
   toggle.addEventListener('click', () => {
     store.set({ view: store.get().view === 'surface' ? 'heatmap' : 'surface' });
   });

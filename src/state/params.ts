@@ -34,10 +34,12 @@ export type Param = NumberParam | BooleanParam | ChoiceParam;
 
 /** Every figure `fig=` can name, in the article's order. */
 export const FIGURES = [
+  'vectors',
   'lab',
   'sphere',
   'grid',
   'quadrics',
+  'normal',
   'surface',
   'heatmap',
   'table1',

@@ -7,6 +7,7 @@ import type { FigureView, MountFigure } from '../embed/figure.ts';
 import type { Store } from '../state/store.ts';
 import { createControls } from '../ui/controls.ts';
 import { fmt } from '../ui/format.ts';
+import { setHover } from '../ui/hover.ts';
 import { keyboardScrollable } from '../ui/scrollable.ts';
 import { copyText, downloadText } from './export.ts';
 import {
@@ -66,7 +67,11 @@ function renderTable(t: Comparison): HTMLTableElement {
     th.scope = 'row';
     th.textContent = row.label;
     tr.append(th);
-    for (const c of row.cells) fillCell(tr.insertCell(), c, t);
+    row.cells.forEach((c, j) => {
+      const td = tr.insertCell();
+      fillCell(td, c, t);
+      if (c.at) td.dataset.le = String(t.columns[j]?.value);
+    });
   }
   return table;
 }
@@ -105,6 +110,18 @@ function mountTable(
   holder.className = 'table-holder';
   // It scrolls sideways on a narrow screen: a labelled region the keyboard can then reach and scroll.
   const stopWatching = keyboardScrollable(holder);
+  // Table 3's locations: hovering a cell publishes its normal (with its column's [L,E]) to Figure 4.
+  holder.addEventListener('pointerover', (e) => {
+    const td = (e.target as Element).closest<HTMLElement>('td[data-phi]');
+    if (td)
+      setHover({
+        phiDeg: Number(td.dataset.phi),
+        thetaDeg: Number(td.dataset.theta),
+        source: 'table',
+        leDeg: Number(td.dataset.le),
+      });
+  });
+  holder.addEventListener('pointerleave', () => setHover(null));
   holder.setAttribute('role', 'region');
   holder.setAttribute('aria-label', 'The table (scrolls sideways when wider than the screen)');
   const note = document.createElement('p');

@@ -1,6 +1,7 @@
 /**
  * The normal under the pointer, shared by the linked views: hovering a sphere publishes its (φ, θ) in
- * the paper's frame, hovering the error surface publishes its sample; each view marks the other's.
+ * the paper's frame, hovering the error surface publishes its sample, a Table 3 cell its extreme's location,
+ * and Figure 4 the normal dragged there; each view marks the others'.
  * Transient, so it is not part of the URL state.
  */
 
@@ -8,7 +9,9 @@
 export interface HoverNormal {
   phiDeg: number;
   thetaDeg: number;
-  source: 'sphere' | 'surface';
+  source: 'sphere' | 'surface' | 'table' | 'figure4';
+  /** The [L,E] the normal was found for, when it need not be the page's (a Table 3 column's). */
+  leDeg?: number;
 }
 
 type HoverListener = (h: HoverNormal | null) => void;

@@ -1,0 +1,176 @@
+/**
+ * Figure 4 in three.js: the translucent hemisphere of normals lit from L (the lab's lighting frame at
+ * azimuth 0, which is the paper's frame), its grid and rim, the axes, E, L and N as arrows, N's foot in the
+ * xz-plane and the arcs of φ and θ, seen with Figure 4's one orthographic view (figure4-geometry.ts), so
+ * that the SVG layer's letters sit on the lines. Draws on demand through the shared GlView.
+ */
+import {
+  AmbientLight,
+  BufferGeometry,
+  Color,
+  ConeGeometry,
+  CylinderGeometry,
+  DirectionalLight,
+  DoubleSide,
+  Line,
+  LineBasicMaterial,
+  LineDashedMaterial,
+  LinearSRGBColorSpace,
+  Mesh,
+  MeshBasicMaterial,
+  MeshLambertMaterial,
+  OrthographicCamera,
+  Scene,
+  SphereGeometry,
+  Vector3,
+  type Material,
+} from 'three';
+import type { ReadonlyVec3 } from '../math/index.ts';
+import type { Store } from '../state/store.ts';
+import { hemisphereGrid, VIEW, VIEW_HALF, type Figure4Scene } from './figure4-geometry.ts';
+import { AXES } from './figure4-svg.ts';
+import { createGlView, type GlView } from './gl-view.ts';
+import { lightDirection } from './lighting.ts';
+
+/** The colours Figure 4 draws with, as CSS colour strings read from the page's theme. */
+export interface Figure4Colours {
+  bg: string;
+  panel: string;
+  rule: string;
+  muted: string;
+  L: string;
+  E: string;
+  N: string;
+  phi: string;
+  theta: string;
+}
+
+/** A three.js colour from a CSS colour, taken as it is (the renderer writes colours unconverted). */
+function colour(css: string): Color {
+  return new Color().setStyle(css, LinearSRGBColorSpace);
+}
+
+/** A line through frame points. */
+function lineGeometry(points: readonly ReadonlyVec3[]): BufferGeometry {
+  return new BufferGeometry().setFromPoints(points.map((p) => new Vector3(p[0], p[1], p[2])));
+}
+
+/** Figure 4's three.js drawing on `canvas`, and `show` to redraw it for a scene and colours. */
+export function createFigure4Gl(
+  canvas: HTMLCanvasElement,
+  store: Store,
+): { view: GlView; show(s: Figure4Scene, c: Figure4Colours): void; resize(px: number): void } {
+  const scene = new Scene();
+  const camera = new OrthographicCamera(-VIEW_HALF, VIEW_HALF, VIEW_HALF, -VIEW_HALF, 0.1, 20);
+  camera.up.set(...VIEW.up);
+  camera.position.set(VIEW.toward[0] * 5, VIEW.toward[1] * 5, VIEW.toward[2] * 5);
+  camera.lookAt(0, 0, 0);
+
+  // The hemisphere N_z ≥ 0: three.js's sphere is [−cos φ sin θ, cos θ, sin φ sin θ], the paper's N(φ, θ).
+  const sphere = new SphereGeometry(1, 48, 24, 0, Math.PI, 0, Math.PI);
+  const sphereMat = new MeshLambertMaterial({
+    transparent: true,
+    opacity: 0.4,
+    side: DoubleSide,
+    depthWrite: false,
+  });
+  const sun = new DirectionalLight(0xffffff, 1.2);
+  const ambient = new AmbientLight(0xffffff, 1.6);
+  scene.add(new Mesh(sphere, sphereMat), sun, sun.target, ambient);
+
+  const grid = hemisphereGrid();
+  const gridMat = new LineBasicMaterial({ transparent: true, opacity: 0.8 });
+  const rimMat = new LineBasicMaterial();
+  const axisMat = new LineBasicMaterial();
+  const gridGeoms = grid.lines.map(lineGeometry);
+  const rimGeom = lineGeometry(grid.rim);
+  const axisGeoms = AXES.map((a) => lineGeometry([a.from, a.to]));
+  for (const g of gridGeoms) scene.add(new Line(g, gridMat));
+  scene.add(new Line(rimGeom, rimMat));
+  for (const g of axisGeoms) scene.add(new Line(g, axisMat));
+
+  // E, L and N as arrows: a unit shaft and head, turned and placed per vector.
+  const shaft = new CylinderGeometry(0.016, 0.016, 1, 12);
+  shaft.translate(0, 0.5, 0);
+  const head = new ConeGeometry(0.05, 0.13, 16);
+  head.translate(0, -0.065, 0);
+  const arrowMats = { E: new MeshBasicMaterial(), L: new MeshBasicMaterial(), N: new MeshBasicMaterial() };
+  const arrows = (['E', 'L', 'N'] as const).map((name) => {
+    const s = new Mesh(shaft, arrowMats[name]),
+      h = new Mesh(head, arrowMats[name]);
+    scene.add(s, h);
+    return { name, s, h };
+  });
+  const up = new Vector3(0, 1, 0);
+  const place = (a: (typeof arrows)[number], v: ReadonlyVec3) => {
+    const dir = new Vector3(v[0], v[1], v[2]).normalize();
+    a.s.quaternion.setFromUnitVectors(up, dir);
+    a.s.scale.set(1, 0.88, 1);
+    a.h.quaternion.setFromUnitVectors(up, dir);
+    a.h.position.copy(dir);
+  };
+
+  // The parts that move with N: its foot and the two arcs, rebuilt on each change (a few dozen points).
+  const footMat = new LineDashedMaterial({ dashSize: 0.04, gapSize: 0.03 });
+  const phiMat = new LineBasicMaterial(),
+    thetaMat = new LineBasicMaterial();
+  const moving = [new Line(undefined, footMat), new Line(undefined, phiMat), new Line(undefined, thetaMat)];
+  scene.add(...moving);
+
+  let size = 1;
+  const view = createGlView(canvas, {
+    name: 'normal',
+    store,
+    resources: {
+      geometries: [sphere, rimGeom, shaft, head, ...gridGeoms, ...axisGeoms],
+      materials: [
+        sphereMat,
+        gridMat,
+        rimMat,
+        axisMat,
+        footMat,
+        phiMat,
+        thetaMat,
+        ...Object.values(arrowMats),
+      ] as Material[],
+    },
+    draw(renderer) {
+      renderer.setViewport(0, 0, size, size);
+      renderer.setScissor(0, 0, size, size);
+      renderer.render(scene, camera);
+    },
+    debug: { draw: () => view.draw() },
+  });
+  view.onDispose(() => {
+    for (const m of moving) m.geometry.dispose();
+  });
+
+  return {
+    view,
+    resize(px) {
+      size = Math.max(1, Math.round(px));
+      view.renderer.setSize(size, size);
+    },
+    show(s, c) {
+      view.renderer.setClearColor(colour(c.bg), 1);
+      sphereMat.color = colour(c.panel);
+      gridMat.color = colour(c.rule);
+      rimMat.color = colour(c.muted);
+      axisMat.color = colour(c.muted);
+      footMat.color = colour(c.N);
+      phiMat.color = colour(c.phi);
+      thetaMat.color = colour(c.theta);
+      for (const name of ['E', 'L', 'N'] as const) arrowMats[name].color = colour(c[name]);
+      const dir = lightDirection(s.leDeg, 0);
+      sun.position.set(dir[0], dir[1], dir[2]);
+      for (const a of arrows) place(a, s[a.name]);
+      const paths = [[[0, 0, 0], s.foot, s.N], s.phiArc, s.thetaArc] as const;
+      moving.forEach((m, k) => {
+        m.geometry.dispose();
+        m.geometry = lineGeometry(paths[k] as readonly ReadonlyVec3[]);
+      });
+      (moving[0] as Line).computeLineDistances();
+      view.request();
+    },
+  };
+}

@@ -1,8 +1,8 @@
 /**
  * Figure 4 in three.js: the translucent hemisphere of normals lit from L (the lab's lighting frame at
- * azimuth 0, which is the paper's frame), its grid and rim, the axes, E, L and N as arrows, N's foot in the
- * xz-plane and the arcs of φ and θ, seen with Figure 4's one orthographic view (figure4-geometry.ts), so
- * that the SVG layer's letters sit on the lines. Draws on demand through the shared GlView.
+ * azimuth 0, which is the paper's frame), its grid and rim, the axes, and E, L and N as arrows, seen with
+ * Figure 4's one orthographic view (figure4-geometry.ts), so that the SVG layer's arcs and letters sit on
+ * them. Draws on demand through the shared GlView.
  */
 import {
   AmbientLight,
@@ -14,7 +14,6 @@ import {
   DoubleSide,
   Line,
   LineBasicMaterial,
-  LineDashedMaterial,
   LinearSRGBColorSpace,
   Mesh,
   MeshBasicMaterial,
@@ -41,8 +40,6 @@ export interface Figure4Colours {
   L: string;
   E: string;
   N: string;
-  phi: string;
-  theta: string;
 }
 
 /** A three.js colour from a CSS colour, taken as it is (the renderer writes colours unconverted). */
@@ -110,29 +107,13 @@ export function createFigure4Gl(
     a.h.position.copy(dir);
   };
 
-  // The parts that move with N: its foot and the two arcs, rebuilt on each change (a few dozen points).
-  const footMat = new LineDashedMaterial({ dashSize: 0.04, gapSize: 0.03 });
-  const phiMat = new LineBasicMaterial(),
-    thetaMat = new LineBasicMaterial();
-  const moving = [new Line(undefined, footMat), new Line(undefined, phiMat), new Line(undefined, thetaMat)];
-  scene.add(...moving);
-
   let size = 1;
   const view = createGlView(canvas, {
     name: 'normal',
     store,
     resources: {
       geometries: [sphere, rimGeom, shaft, head, ...gridGeoms, ...axisGeoms],
-      materials: [
-        sphereMat,
-        gridMat,
-        rimMat,
-        axisMat,
-        footMat,
-        phiMat,
-        thetaMat,
-        ...Object.values(arrowMats),
-      ] as Material[],
+      materials: [sphereMat, gridMat, rimMat, axisMat, ...Object.values(arrowMats)] as Material[],
     },
     draw(renderer) {
       renderer.setViewport(0, 0, size, size);
@@ -141,10 +122,6 @@ export function createFigure4Gl(
     },
     debug: { draw: () => view.draw() },
   });
-  view.onDispose(() => {
-    for (const m of moving) m.geometry.dispose();
-  });
-
   return {
     view,
     resize(px) {
@@ -157,19 +134,10 @@ export function createFigure4Gl(
       gridMat.color = colour(c.rule);
       rimMat.color = colour(c.muted);
       axisMat.color = colour(c.muted);
-      footMat.color = colour(c.N);
-      phiMat.color = colour(c.phi);
-      thetaMat.color = colour(c.theta);
       for (const name of ['E', 'L', 'N'] as const) arrowMats[name].color = colour(c[name]);
       const dir = lightDirection(s.leDeg, 0);
       sun.position.set(dir[0], dir[1], dir[2]);
       for (const a of arrows) place(a, s[a.name]);
-      const paths = [[[0, 0, 0], s.foot, s.N], s.phiArc, s.thetaArc] as const;
-      moving.forEach((m, k) => {
-        m.geometry.dispose();
-        m.geometry = lineGeometry(paths[k] as readonly ReadonlyVec3[]);
-      });
-      (moving[0] as Line).computeLineDistances();
       view.request();
     },
   };

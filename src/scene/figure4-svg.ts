@@ -1,7 +1,8 @@
 /**
- * Figure 4's SVG layer, over the three.js canvas: the letters of the axes and vectors, the values of φ and
- * θ, and N's handle (the drag and focus target). Without WebGL 2 it draws the whole figure: the hemisphere's
- * outline and grid, the axes, E, L, N and the arcs, projected with the same view (figure4-geometry.ts).
+ * Figure 4's SVG layer, over the three.js canvas: the arcs of φ and θ with their values, N's foot in the
+ * xz-plane, the letters of the axes and vectors, and N's handle (the drag and focus target). Without WebGL 2
+ * it draws the rest too: the hemisphere's outline and grid, the axes, E, L and N, projected with the same
+ * view (figure4-geometry.ts).
  */
 import type { ReadonlyVec3 } from '../math/index.ts';
 import { fmt } from '../ui/format.ts';
@@ -50,7 +51,7 @@ export const AXES: { from: ReadonlyVec3; to: ReadonlyVec3 }[] = [
 const GRID = hemisphereGrid();
 const OUTLINE = hemisphereOutline();
 
-/** The lines of the figure (the fallback's drawing of what three.js draws otherwise). */
+/** The hemisphere, axes and vectors (the fallback's drawing of what three.js draws otherwise). */
 function lines(g: SVGElement, s: Figure4Scene): void {
   g.append(
     el('polygon', {
@@ -61,9 +62,6 @@ function lines(g: SVGElement, s: Figure4Scene): void {
   for (const line of GRID.lines) g.append(el('path', { d: pathOf(line), class: 'grid' }));
   g.append(el('path', { d: pathOf(GRID.rim), class: 'rim' }));
   for (const a of AXES) g.append(el('path', { d: pathOf([a.from, a.to]), class: 'axis' }));
-  g.append(el('path', { d: pathOf([[0, 0, 0], s.foot, s.N]), class: 'foot' }));
-  g.append(el('path', { d: pathOf(s.phiArc), class: 'angle angle-phi' }));
-  g.append(el('path', { d: pathOf(s.thetaArc), class: 'angle angle-theta' }));
   for (const [name, v] of [
     ['E', s.E],
     ['L', s.L],
@@ -76,6 +74,9 @@ function lines(g: SVGElement, s: Figure4Scene): void {
 export function drawFigure4Svg(svg: SVGSVGElement, s: Figure4Scene, full: boolean): void {
   const g = el('g', {});
   if (full) lines(g, s);
+  g.append(el('path', { d: pathOf([[0, 0, 0], s.foot, s.N]), class: 'foot' }));
+  g.append(el('path', { d: pathOf(s.phiArc), class: 'angle angle-phi' }));
+  g.append(el('path', { d: pathOf(s.thetaArc), class: 'angle angle-theta' }));
   for (const [p, text] of [
     [[-1.36, 0, 0], '−x'],
     [[1.36, 0, 0], 'x'],

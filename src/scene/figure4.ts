@@ -58,8 +58,6 @@ function readColours(host: HTMLElement): Figure4Colours {
     L: read('var(--vec-L)'),
     E: read('var(--vec-E)'),
     N: read('var(--vec-N)'),
-    phi: read('var(--vec-R)'),
-    theta: read('var(--vec-H)'),
   };
   probe.remove();
   return c;

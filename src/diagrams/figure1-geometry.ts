@@ -121,5 +121,6 @@ export function describeCoplanar(c: CoplanarVectors): string {
       : `eq. 5: the N.H exponent must be f = ${fmt(c.f, 3)} times the R.E exponent for this ρ`,
   ];
   if (c.backLit) parts.push('N·L < 0: the light is behind the surface');
+  if (c.leDeg === 180) parts.push('L = −E, where H = (L+E)/|L+E| is 0/0: H is drawn as its limit');
   return `${parts.join('; ')}.`;
 }

@@ -81,6 +81,18 @@ describe('describeCoplanar', () => {
   });
 });
 
+describe('describeCoplanar at the edges', () => {
+  it('says when the light is behind the surface, and when H is only a limit (L = −E)', () => {
+    const c = coplanarVectors(180, 90);
+    expect(c.backLit).toBe(true);
+    const t = describeCoplanar(c);
+    expect(t).toContain('N·L < 0');
+    expect(t).toContain('H is drawn as its limit');
+    expect(c.H).toEqual([-1, 0, expect.closeTo(0, 12)]);
+    expect(describeCoplanar(coplanarVectors(90, 55))).not.toContain('N·L < 0');
+  });
+});
+
 describe('the pointer', () => {
   it('maps a diagram point back to N’s φ, kept on the eye’s side', () => {
     for (const phi of [0, 10, 45, 90, 150, 180]) {

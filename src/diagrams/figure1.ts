@@ -90,7 +90,8 @@ function draw(svg: SVGSVGElement, c: CoplanarVectors, selected: Handle): void {
   );
   const [s0, s1] = pts as [[number, number], [number, number]];
   g.append(el('line', { x1: s0[0], y1: s0[1], x2: s1[0], y2: s1[1], class: 'surface-line' }));
-  // The angles: ρ between R and E, ν between N and H.
+  // The angles: ρ between R and E, ν between N and H; their values over the vectors, to be read.
+  const labels: SVGElement[] = [];
   for (const [name, a, b, radius, value] of [
     ['rho', c.R, c.E, RHO_RADIUS, c.rhoDeg],
     ['nu', c.N, c.H, NU_RADIUS, c.nuDeg],
@@ -98,7 +99,7 @@ function draw(svg: SVGSVGElement, c: CoplanarVectors, selected: Handle): void {
     g.append(el('path', { d: arcPath(a, b, radius), class: `angle angle-${name}` }));
     const [mx, my] = arcMiddle(a, b, radius + 0.14);
     const letter = name === 'rho' ? 'ρ' : 'ν';
-    g.append(
+    labels.push(
       el(
         'text',
         { x: mx.toFixed(4), y: (my + 0.03).toFixed(4), class: `angle-label angle-${name}` },
@@ -115,7 +116,7 @@ function draw(svg: SVGSVGElement, c: CoplanarVectors, selected: Handle): void {
   // The draggable ones last, so that their handles are on top; the selected one topmost.
   const order: Handle[] = selected === 'N' ? ['L', 'N'] : ['N', 'L'];
   for (const name of order) g.append(arrow(name, c[name], true, name === selected));
-  g.append(el('circle', { cx: 0, cy: 0, r: 0.03, class: 'lit-point' }));
+  g.append(el('circle', { cx: 0, cy: 0, r: 0.03, class: 'lit-point' }), ...labels);
   svg.replaceChildren(g);
 }
 

@@ -215,13 +215,16 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     PACING,
   );
 
+  // A normal found for another [L,E] (a Table 3 column's) is not a point of this surface.
+  const here = (h: HoverNormal | null): h is HoverNormal =>
+    h !== null && (h.leDeg === undefined || h.leDeg === store.get().le);
   const showReadout = (h: HoverNormal | null) => {
-    if (h) readout.textContent = readoutText(h, surfaceParams(store.get()));
+    if (here(h)) readout.textContent = readoutText(h, surfaceParams(store.get()));
   };
   const stopHover = onHover((h) => {
     showReadout(h);
     if (h?.source === 'surface') return;
-    const next = h && onSurface(h.phiDeg, h.thetaDeg) ? h : null;
+    const next = here(h) && onSurface(h.phiDeg, h.thetaDeg) ? h : null;
     if (next === null && marker === null) return;
     marker = next;
     runner.request();

@@ -127,20 +127,27 @@ describe('Figure 4 linked to Figure 5', () => {
     const page = await browser().context.newPage();
     await page.setViewportSize({ width: 1280, height: 900 });
     const errors = collectErrors(page);
-    await openArticle(page, '', ['lab', 'normal', 'table3']);
-    const cell = page.locator('.compare-table3 td[data-phi]').nth(7);
-    await cell.scrollIntoViewIfNeeded();
-    await cell.hover();
-    const at = await cell.evaluate((td: HTMLElement) => ({
-      phi: Number(td.dataset.phi),
-      theta: Number(td.dataset.theta),
-      le: Number(td.dataset.le),
-    }));
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    expect(await figure4N(page)).toEqual({ phi: at.phi, theta: at.theta });
-    expect(await page.textContent('.figure4-from')).toContain(
-      `Table 3 location, found for [L,E] = ${at.le}°`,
-    );
+    await openArticle(page, '?le=90&view=heatmap', ['lab', 'normal', 'surface', 'table3']);
+    const frames = () =>
+      page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    // Row r = 20, columns [L,E] = 90° (the page's) and 150°.
+    for (const le of [90, 150]) {
+      const cell = page.locator(`.compare-table3 tbody tr:nth-child(2) td[data-le="${le}"]`);
+      await cell.scrollIntoViewIfNeeded();
+      await cell.hover();
+      const at = await cell.evaluate((td: HTMLElement) => ({
+        phi: Number(td.dataset.phi),
+        theta: Number(td.dataset.theta),
+      }));
+      await frames();
+      expect(await figure4N(page)).toEqual(at);
+      expect(await page.textContent('.figure4-from')).toContain(`Table 3 location, found for [L,E] = ${le}°`);
+      // Figure 5, drawn for the page's [L,E] = 90°, reads out only the location found for 90°.
+      const shown = anglesIn((await page.textContent('.figure5 .plot-readout')) ?? '');
+      const off = Math.abs(shown.phi - at.phi) + Math.abs(shown.theta - at.theta);
+      if (le === 90) expect(off).toBeLessThan(0.1);
+      else expect(Number.isNaN(off) || off > 0.1).toBe(true);
+    }
 
     const canvas = page.locator('.lab-canvas');
     await canvas.scrollIntoViewIfNeeded();

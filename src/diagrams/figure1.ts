@@ -5,6 +5,7 @@
  * own (φ of the paper's frame in the plane θ = 90°). SVG, redrawn on demand: no WebGL needed.
  */
 import type { FigureView, MountFigure } from '../embed/figure.ts';
+import { vec3 } from '../math/index.ts';
 import { PARAMS } from '../state/params.ts';
 import { fmt } from '../ui/format.ts';
 import {
@@ -128,6 +129,7 @@ function readoutRows(c: CoplanarVectors): [string, string][] {
     ['2ν', `${fmt(2 * c.nuDeg, 2)}°${c.eq1 ? ' = ρ (eq. 1)' : ' ≠ ρ (N·H < 0)'}`],
     ['α = [L,N], β = [L,H]', `${fmt(c.alphaDeg, 1)}°, ${fmt(c.betaDeg, 1)}°`],
     ['f (eq. 5, Table 1)', c.f === null ? 'none: R.E is 0 for ρ ≥ 90°' : fmt(c.f, 3)],
+    ['N·L', `${fmt(vec3.dot(c.N, c.L), 3)}${c.backLit ? ': the light is behind the surface' : ''}`],
   ];
 }
 

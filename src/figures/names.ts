@@ -6,10 +6,12 @@
 
 /** Every figure's name (the `fig=` values), in the article's order. */
 export const FIGURE_NAMES = [
+  'vectors',
   'lab',
   'sphere',
   'grid',
   'quadrics',
+  'normal',
   'surface',
   'heatmap',
   'table1',

@@ -46,6 +46,13 @@ const orCpu = (gl: () => Promise<MountFigure>, cpu: CpuMount) => async (): Promi
 
 /** One row per figure. */
 export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
+  vectors: {
+    title:
+      'Figure 1: the vectors L, N, E, R and H of the coplanar case, with ρ = [R,E], ν = [N,H] and the f of eq. 5 for that ρ',
+    follows: ['le'],
+    frame: { width: 640, height: 520 },
+    load: () => import('../diagrams/figure1.ts').then((m) => m.mountVectors),
+  },
   lab: {
     title:
       'Sphere lab: unit spheres shaded with the R.E model, the N.H model and their signed difference, or (lab lobes) with energy-normalised lobes, three.js’s MeshPhongMaterial and Cook–Torrance',
@@ -74,6 +81,13 @@ export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
       () => import('../scene/quadrics.ts').then((m) => m.mountQuadrics),
       'mountQuadricsWithoutWebGL',
     ),
+  },
+  normal: {
+    title:
+      'Figure 4: the hemisphere of normals in the paper’s frame, E = [0,0,1] and L in the xz-plane, with a normal’s angles φ from −x and θ from +y',
+    follows: ['le'],
+    frame: { width: 640, height: 560 },
+    load: () => import('../scene/figure4.ts').then((m) => m.mountNormal),
   },
   surface: {
     title: 'Figure 5: the signed pixel error Y = 255((R·E)^r − (N·H)^fr) over the normal angles φ and θ',

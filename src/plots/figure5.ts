@@ -60,7 +60,12 @@ function surfaceParams(s: Readonly<State>): SurfaceParams {
 /** The readout line for a hovered normal: φ, θ, N, ρ, ν and Y from the math module. */
 function readoutText(h: HoverNormal, p: SurfaceParams): string {
   const { n, rhoDeg, nuDeg } = normalInfo(h.phiDeg, h.thetaDeg, p.le);
-  const where = h.source === 'sphere' ? 'on a sphere' : 'on Figure 5';
+  const where = {
+    sphere: 'on a sphere',
+    surface: 'on Figure 5',
+    table: 'in Table 3',
+    figure4: 'on Figure 4',
+  }[h.source];
   return (
     `Hovered ${where}: φ = ${fmt(h.phiDeg, 1)}°, θ = ${fmt(h.thetaDeg, 1)}°, ` +
     `N = [${n.map((c) => fmt(c, 3)).join(', ')}], ρ = ${fmt(rhoDeg, 2)}°, ν = ${fmt(nuDeg, 2)}°, ` +
@@ -191,23 +196,30 @@ function figure5Drawing(ui: Figure5Shell, store: Store, kindOf: (s: Readonly<Sta
   return d;
 }
 
-/** The readout follows the hover channel; a normal hovered on a sphere is marked on the plot. */
+/**
+ * The readout follows the hover channel; a normal hovered elsewhere (a sphere, Figure 4, a Table 3 cell) is
+ * marked on the plot, unless it was found for another [L,E] (a Table 3 column's): then it is no point of this
+ * surface.
+ */
 function followHover(
   ui: Figure5Shell,
   store: Store,
   drawing: { marker: HoverNormal | null },
   redraw: () => void,
 ) {
+  const here = (h: HoverNormal | null): h is HoverNormal =>
+    h !== null && (h.leDeg === undefined || h.leDeg === store.get().le);
   const stop = onHover((h) => {
-    if (h) ui.status.textContent = readoutText(h, surfaceParams(store.get()));
+    if (here(h)) ui.status.textContent = readoutText(h, surfaceParams(store.get()));
     if (h?.source === 'surface') return;
-    const next = h && onSurface(h.phiDeg, h.thetaDeg) ? h : null;
+    const next = here(h) && onSurface(h.phiDeg, h.thetaDeg) ? h : null;
     if (next === null && drawing.marker === null) return;
     drawing.marker = next;
     redraw();
   });
   const initial = getHover();
-  if (initial?.source === 'sphere') drawing.marker = onSurface(initial.phiDeg, initial.thetaDeg) && initial;
+  if (here(initial) && initial.source !== 'surface')
+    drawing.marker = onSurface(initial.phiDeg, initial.thetaDeg) && initial;
   return stop;
 }
 

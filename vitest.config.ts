@@ -6,7 +6,7 @@ export default defineConfig({
       {
         test: {
           name: 'unit',
-          include: ['tests/unit/**/*.test.ts'],
+          include: ['tests/unit/**/*.test.ts', 'tests/math/**/*.test.ts'],
           setupFiles: ['tests/unit/fast-check-seed.ts'],
         },
       },

@@ -30,10 +30,22 @@ export interface MaxError {
 }
 
 /**
+ * A p > 0 on the meridian where Y⁺(p) is within 0.01 of its limit Y⁺(0): Y⁺ loses at most 255·p^{fr}
+ * there (the R.E term only grows with p), so p = (0.005/255)^{1/(fr)}, at most 1e−9. For f·r below about
+ * 0.014 that p underflows and the smallest double is returned, which then falls short by more than 0.01.
+ */
+function nearGrazing(n: number): number {
+  const p = n === 0 ? 1e-9 : Math.min(1e-9, Math.pow(0.005 / 255, 1 / n));
+  return p > 0 ? p : Number.MIN_VALUE;
+}
+
+/**
  * Table 3: the extreme of Y = 255((R·E)^r − (N·H)^{fr}) over all normals with φ, θ ∈ [0°, 180°] that has
  * the largest magnitude, signed, with its (φ, θ); with `cutoff`, over the normals with N·L > 0 only (Y is
  * 0 elsewhere). [L,E] = 180° returns the limit (255 at N = [0, 1, 0] as H → [−1, 0, 0]; 0 with the
  * cut-off, which then zeroes every normal). r = 0 (both models constant 1) gives 0 at the highlight.
+ * With the cut-off the largest Y may be a supremum, approached as N → ŷ on the boundary N·L = 0 (past
+ * [L,E] = 90°, when f·r is small): that supremum is returned, at a drawn normal attaining it to 0.01.
  * Throws a RangeError for [L,E] outside [0°, 180°] or a negative or non-finite r or f.
  */
 export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): MaxError {
@@ -49,11 +61,14 @@ export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): 
   const m = Math.max(n, r, 1);
   const upper = (p: number) => 255 * (clampedPow(2 * cb2 * p * p - cosLe, r) - clampedPow(p, n));
   const lower = (p: number) => yCoplanar(p, r, n);
-  // With the cut-off, the meridian's search starts just inside N·L > 0 (a drawn normal, not the zeroed
-  // pole), and the plane's at p = sin β.
-  const pUp = argmaxP(upper, m, cutoff ? 1e-9 : 0),
-    pLo = argmaxP((p) => -lower(p), m, cutoff ? Math.sin(b) : 0);
-  const yUp = upper(pUp),
+  // The meridian is searched from p = 0 even with the cut-off, which zeroes that one normal (N = ŷ, N·L = 0):
+  // when Y⁺ is largest there, its value is a supremum approached as p → 0, returned at a p that attains it
+  // to 0.01. The plane's search starts at p = sin β, a drawn normal.
+  const pMeridian = argmaxP(upper, m, 0);
+  const atPole = cutoff && upper(0) >= upper(pMeridian);
+  const pUp = atPole ? nearGrazing(n) : pMeridian,
+    yUp = upper(atPole ? 0 : pMeridian);
+  const pLo = argmaxP((p) => -lower(p), m, cutoff ? Math.sin(b) : 0),
     yLo = lower(pLo);
   if (yUp >= -yLo) {
     // N = p·H + √(1 − p²)·ŷ: θ = atan2(p, √(1 − p²)), on the meridian through H (exact for p near 0 too).

@@ -32,7 +32,7 @@
  *
  * Also `maxPixelError90`: Table 3's [L,E] = 90° column in closed form (see its comment).
  */
-import { acosDeg, DEG } from './angles.ts';
+import { acosDeg, cosDeg, sinDeg } from './angles.ts';
 import {
   hemisphereRule,
   integrateHemisphere,
@@ -64,11 +64,10 @@ function ruleFor(leDeg: number, r: number, fMax: number): HemisphereRule {
 
 /** √(∫ Y² dΩ / 2π) with a given rule (inputs already checked). Y is even in N_y: the half rule serves. */
 function rmsWithRule(rule: HemisphereRule, leDeg: number, r: number, f: number): number {
-  const a = leDeg * DEG;
-  const lx = -Math.sin(a),
-    lz = Math.cos(a),
-    hx = -Math.sin(a / 2),
-    hz = Math.cos(a / 2),
+  const lx = 0 - sinDeg(leDeg),
+    lz = cosDeg(leDeg),
+    hx = 0 - sinDeg(leDeg / 2),
+    hz = cosDeg(leDeg / 2),
     n = f * r;
   const reCut = negligibleBelow(r),
     nhCut = negligibleBelow(n);
@@ -162,7 +161,7 @@ export function bestFactor(leDeg: number, r: number, metric: 'max' | 'rms' = 'ma
  */
 export function bestFactorLimit(leDeg: number): { f: number; error: number } {
   inRange('le', leDeg, 0, 180);
-  const m = Math.cos((leDeg * DEG) / 2);
+  const m = cosDeg(leDeg / 2);
   if (m >= 1) return { f: 4, error: 0 };
   if (m <= 0) return { f: 0, error: 255 };
   return { f: 4 * m, error: 255 * Math.pow(m, m / (1 - m)) * (1 - m) };

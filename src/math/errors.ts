@@ -2,7 +2,7 @@
  * Pixel errors on the paper's 0..255 scale: eq. 6 for coplanar L, N, E (Table 2), and Figure 5's signed
  * error Y = 255((R·E)^r − (N·H)^{fr}) over the normals of the paper's frame, with its surface and statistics.
  */
-import { DEG } from './angles.ts';
+import { cosDeg, DEG, sinDeg } from './angles.ts';
 import { clampedPow } from './models.ts';
 import { exponent, finite, inRange, integerInRange } from './validate.ts';
 
@@ -72,8 +72,8 @@ export function surfaceGrid(
   const cosPhi = new Float64Array(nPhi),
     sinPhi = new Float64Array(nPhi);
   for (let i = 0; i < nPhi; i++) {
-    cosPhi[i] = Math.cos((phiDeg[i] as number) * DEG);
-    sinPhi[i] = Math.sin((phiDeg[i] as number) * DEG);
+    cosPhi[i] = cosDeg(phiDeg[i] as number);
+    sinPhi[i] = sinDeg(phiDeg[i] as number);
   }
   return { phiDeg, thetaDeg, z, cosPhi, sinPhi };
 }
@@ -114,15 +114,15 @@ function errorRow(
 export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): ErrorSurface {
   const { leDeg, r, f, nPhi, nTheta, cutoff } = surfaceOptions(options);
   const { phiDeg, thetaDeg, z, cosPhi, sinPhi } = surfaceGrid(nPhi, nTheta, out);
-  const a = leDeg * DEG;
-  const lx = -Math.sin(a),
-    lz = Math.cos(a),
-    // N·H = N·(L+E)/|L+E| with (L+E)/|L+E| = [−sin(a/2), 0, cos(a/2)], exact up to a = 180°.
-    hx = -Math.sin(a / 2),
-    hz = Math.cos(a / 2);
+  // L = [−sin a, 0, cos a] and N·H = N·(L+E)/|L+E| with (L+E)/|L+E| = [−sin(a/2), 0, cos(a/2)], exact up
+  // to a = 180° (and exact at 0°, 90°, 180°: at 180° N·L = −N_z must not round above 0 on the border).
+  const lx = 0 - sinDeg(leDeg),
+    lz = cosDeg(leDeg),
+    hx = 0 - sinDeg(leDeg / 2),
+    hz = cosDeg(leDeg / 2);
   const half = nTheta >> 1;
   for (let j = 0; j < nTheta - half; j++) {
-    const st = Math.sin((thetaDeg[j] as number) * DEG);
+    const st = sinDeg(thetaDeg[j] as number);
     errorRow(z, j * nPhi, (nTheta - 1 - j) * nPhi, st, cosPhi, sinPhi, lx, lz, hx, hz, r, f * r, cutoff);
   }
   return { phiDeg, thetaDeg, z };

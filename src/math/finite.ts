@@ -19,7 +19,7 @@
  * Degenerate cases: where L = −E (the point lies on the segment from the eye to a point light) H is
  * undefined and N·H is taken as 0. With both at infinity, [L,E] = 180° uses H's limit [−1, 0, 0].
  */
-import { DEG } from './angles.ts';
+import { cosDeg, DEG, sinDeg } from './angles.ts';
 import { lobeWidth } from './hemisphere.ts';
 import { surfaceGrid, type ErrorSurface } from './errors.ts';
 import type { MaxError } from './maxima.ts';
@@ -79,7 +79,6 @@ function sceneOf(o: FiniteOptions): Scene {
     f = exponent('f', o.f ?? 4);
   const eyeDist = distance('eyeDist', o.eyeDist ?? Infinity),
     lightDist = distance('lightDist', o.lightDist ?? Infinity);
-  const a = leDeg * DEG;
   return {
     r,
     n: f * r,
@@ -88,10 +87,10 @@ function sceneOf(o: FiniteOptions): Scene {
     eyeDist,
     lightInf: lightDist === Infinity,
     lightDist,
-    ldx: -Math.sin(a),
-    ldz: Math.cos(a),
-    hx: -Math.sin(a / 2),
-    hz: Math.cos(a / 2),
+    ldx: 0 - sinDeg(leDeg),
+    ldz: cosDeg(leDeg),
+    hx: 0 - sinDeg(leDeg / 2),
+    hz: cosDeg(leDeg / 2),
   };
 }
 
@@ -143,8 +142,8 @@ function sceneY(s: Scene, nx: number, ny: number, nz: number): number {
 
 /** Y at the paper's (φ, θ) in degrees for the scene. */
 function yAt(s: Scene, phiDeg: number, thetaDeg: number): number {
-  const st = Math.sin(thetaDeg * DEG);
-  return sceneY(s, -st * Math.cos(phiDeg * DEG), Math.cos(thetaDeg * DEG), st * Math.sin(phiDeg * DEG));
+  const st = sinDeg(thetaDeg);
+  return sceneY(s, 0 - st * cosDeg(phiDeg), cosDeg(thetaDeg), st * sinDeg(phiDeg));
 }
 
 /**
@@ -160,9 +159,8 @@ export function errorSurfaceFinite(options: FiniteSurfaceOptions, out?: ErrorSur
   const { phiDeg, thetaDeg, z, cosPhi, sinPhi } = surfaceGrid(nPhi, nTheta, out);
   const half = nTheta >> 1;
   for (let j = 0; j < nTheta - half; j++) {
-    const t = (thetaDeg[j] as number) * DEG,
-      st = Math.sin(t),
-      ct = Math.cos(t);
+    const st = sinDeg(thetaDeg[j] as number),
+      ct = cosDeg(thetaDeg[j] as number);
     const row = j * nPhi,
       mirror = (nTheta - 1 - j) * nPhi;
     for (let i = 0; i < nPhi; i++) {

@@ -4,27 +4,27 @@
  * N(φ, θ) = [−sin θ cos φ, cos θ, sin θ sin φ], φ measured from −x, θ from +y, both in [0°, 180°] for the
  * normals that face the eye (N_z ≥ 0). Angles are in degrees.
  */
-import { acosDeg, DEG } from './angles.ts';
+import { acosDeg, cosDeg, DEG, sinDeg } from './angles.ts';
 import { cross, dot, length, scale, scaleAndAdd, set, type ReadonlyVec3, type Vec3 } from './vec3.ts';
 import { unit } from './validate.ts';
 
 /** The eye vector of the paper's frame, E = [0, 0, 1]. */
 export const EYE: ReadonlyVec3 = [0, 0, 1];
 
-/** L = [−sin a, 0, cos a] for a = [L,E] in degrees. */
+/** L = [−sin a, 0, cos a] for a = [L,E] in degrees, exact at 0°, 90° and 180°. */
 export function lightInFrame(out: Vec3, leDeg: number): Vec3 {
-  return set(out, -Math.sin(leDeg * DEG), 0, Math.cos(leDeg * DEG));
+  return set(out, 0 - sinDeg(leDeg), 0, cosDeg(leDeg));
 }
 
 /** H = [−sin(a/2), 0, cos(a/2)]: the half vector, and its limit as a → 180° where (L+E)/|L+E| is 0/0. */
 export function halfVectorInFrame(out: Vec3, leDeg: number): Vec3 {
-  return set(out, -Math.sin((leDeg * DEG) / 2), 0, Math.cos((leDeg * DEG) / 2));
+  return set(out, 0 - sinDeg(leDeg / 2), 0, cosDeg(leDeg / 2));
 }
 
-/** N(φ, θ) = [−sin θ cos φ, cos θ, sin θ sin φ] (the paper's normal parametrisation). */
+/** N(φ, θ) = [−sin θ cos φ, cos θ, sin θ sin φ] (the paper's normal parametrisation), exact on the axes. */
 export function normalFromAngles(out: Vec3, phiDeg: number, thetaDeg: number): Vec3 {
-  const st = Math.sin(thetaDeg * DEG);
-  return set(out, -st * Math.cos(phiDeg * DEG), Math.cos(thetaDeg * DEG), st * Math.sin(phiDeg * DEG));
+  const st = sinDeg(thetaDeg);
+  return set(out, 0 - st * cosDeg(phiDeg), cosDeg(thetaDeg), st * sinDeg(phiDeg));
 }
 
 /**

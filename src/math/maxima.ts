@@ -16,7 +16,7 @@
  * w = p^m (m = the larger exponent, which spreads the highlight's narrow peak evenly over w) refined by
  * golden-section search. A test checks the reduction against a brute-force search over (φ, θ).
  */
-import { acosDeg, DEG } from './angles.ts';
+import { acosDeg, cosDeg, DEG } from './angles.ts';
 import { argmaxP } from './minimise.ts';
 import { yCoplanar } from './errors.ts';
 import { clampedPow } from './models.ts';
@@ -53,9 +53,9 @@ export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): 
   exponent('r', r);
   exponent('f', f);
   const n = f * r;
-  const b = (leDeg * DEG) / 2,
-    cb2 = Math.cos(b) * Math.cos(b),
-    cosLe = Math.cos(2 * b);
+  const cb = cosDeg(leDeg / 2),
+    cb2 = cb * cb,
+    cosLe = cosDeg(leDeg);
   const phiH = 90 - leDeg / 2;
   if (r === 0 || (cutoff && leDeg === 180)) return { value: 0, phiDeg: phiH, thetaDeg: 90 };
   const m = Math.max(n, r, 1);
@@ -68,7 +68,7 @@ export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): 
   const atPole = cutoff && upper(0) >= upper(pMeridian);
   const pUp = atPole ? nearGrazing(n) : pMeridian,
     yUp = upper(atPole ? 0 : pMeridian);
-  const pLo = argmaxP((p) => -lower(p), m, cutoff ? Math.sin(b) : 0),
+  const pLo = argmaxP((p) => -lower(p), m, cutoff ? Math.sin((leDeg * DEG) / 2) : 0),
     yLo = lower(pLo);
   if (yUp >= -yLo) {
     // N = p·H + √(1 − p²)·ŷ: θ = atan2(p, √(1 − p²)), on the meridian through H (exact for p near 0 too).

@@ -29,7 +29,7 @@
  *    'ndf' form and F Epic's exp2 variant of Schlick; its albedo for E = N, F = 1, is (n + 2^{−n/2})/(n + 4),
  *    below 1 (the implicit G = (N·L)(N·E) darkens it).
  */
-import { DEG } from './angles.ts';
+import { cosDeg, sinDeg } from './angles.ts';
 import { hemisphereRule, lobeWidth, negligibleBelow, type HemisphereRule } from './hemisphere.ts';
 import { clampedPow } from './models.ts';
 import { dot, type ReadonlyVec3 } from './vec3.ts';
@@ -188,13 +188,12 @@ interface Sums {
 
 /** Accumulates the three lobes over the rule (paper's frame, eye and light at infinity). */
 function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: number): Sums {
-  const a = o.leDeg * DEG,
-    n = o.f * o.r;
-  const lx = -Math.sin(a),
-    lz = Math.cos(a),
-    hx = -Math.sin(a / 2),
-    hz = Math.cos(a / 2),
-    eh = Math.cos(a / 2);
+  const n = o.f * o.r;
+  const lx = 0 - sinDeg(o.leDeg),
+    lz = cosDeg(o.leDeg),
+    hx = 0 - sinDeg(o.leDeg / 2),
+    hz = cosDeg(o.leDeg / 2),
+    eh = hz;
   const ct = o.reference === 'cookTorrance';
   const peak = beckmannD(1, alpha);
   // Below both cuts every lobe is under 1e-30 (Beckmann falls faster than c^n: ≈ c^{n−2} near 1 and

@@ -134,8 +134,9 @@ export function bruteMaxError(le: number, r: number, f: number, cutoff = false, 
 export function adaptiveGK(g: (x: number) => number, a: number, b: number, tol: number, depth = 50): number {
   const c = (a + b) / 2,
     h = (b - a) / 2;
-  let k15 = KW[0] * g(c),
-    g7 = GW[0] * g(c);
+  const mid = g(c);
+  let k15 = (KW[0] as number) * mid,
+    g7 = (GW[0] as number) * mid;
   for (let i = 1; i < KX.length; i++) {
     const dx = h * (KX[i] as number);
     const s = g(c - dx) + g(c + dx);

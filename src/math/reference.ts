@@ -33,16 +33,24 @@ import { cosDeg, sinDeg } from './angles.ts';
 import { hemisphereRule, lobeWidth, negligibleBelow, type HemisphereRule } from './hemisphere.ts';
 import { clampedPow } from './models.ts';
 import { dot, type ReadonlyVec3 } from './vec3.ts';
-import { exponent, finite, inRange } from './validate.ts';
+import { exponent, finite, finiteVector, inRange } from './validate.ts';
 import { ehDot, nhDot } from './vectors.ts';
 
-/** Throws unless α is a finite roughness above 0; returns it. */
+/** The smallest roughness accepted: α² = 1e−300 is still a normal double, and D's peak 1/(πα²) finite. */
+const MIN_ALPHA = 1e-150;
+
+/** Throws unless α is a finite roughness of at least MIN_ALPHA (so α² cannot underflow); returns it. */
 function roughness(alpha: number): number {
-  if (!(finite('alpha', alpha) > 0)) throw new RangeError(`alpha must be above 0, got ${alpha}`);
+  if (!(finite('alpha', alpha) >= MIN_ALPHA)) {
+    throw new RangeError(`alpha must be at least ${MIN_ALPHA} (α² must not underflow), got ${alpha}`);
+  }
   return alpha;
 }
 
-/** Beckmann's distribution D(c) = exp((c² − 1)/(α²c²))/(π α² c⁴) for c = N·H > 0, and 0 for c ≤ 0. */
+/**
+ * Beckmann's distribution D(c) = exp((c² − 1)/(α²c²))/(π α² c⁴) for c = N·H > 0, and 0 for c ≤ 0.
+ * Throws a RangeError naming alpha below 1e−150, where α² underflows (and D would be 0/0).
+ */
 export function beckmannD(nh: number, alpha: number): number {
   finite('nh', nh);
   roughness(alpha);
@@ -71,9 +79,15 @@ export function schlickFresnel(f0: number, cos: number): number {
   return f0 + (1 - f0) * m * m * m * m * m;
 }
 
-/** Cook & Torrance 1982's geometric attenuation min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)). */
+/**
+ * Cook & Torrance 1982's geometric attenuation min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)), 0 where
+ * E·H ≤ 0. Throws a RangeError naming a non-finite argument.
+ */
 export function cookTorranceG(nh: number, ne: number, nl: number, eh: number): number {
-  if (!(eh > 0)) return 0;
+  finite('nh', nh);
+  finite('ne', ne);
+  finite('nl', nl);
+  if (!(finite('eh', eh) > 0)) return 0;
   return Math.max(0, Math.min(1, (2 * nh * ne) / eh, (2 * nh * nl) / eh));
 }
 
@@ -81,7 +95,7 @@ export function cookTorranceG(nh: number, ne: number, nl: number, eh: number): n
  * Cook–Torrance's specular BRDF D F G / (4 (N·L)(N·E)) with Beckmann D (unit vectors L, N, E), F = 1
  * unless f0 is given (Schlick), G as cookTorranceG unless `geometry` is false. 0 where N·L ≤ 0 or
  * N·E ≤ 0 (outside the BRDF's domain, which includes L = −E, where N·L = −N·E). Throws a RangeError for a
- * bad α or f0.
+ * bad α or f0, or a vector with a non-finite component (naming L, N or E).
  */
 export function cookTorrance(
   L: ReadonlyVec3,
@@ -91,6 +105,9 @@ export function cookTorrance(
   f0?: number,
   geometry = true,
 ): number {
+  finiteVector('L', L);
+  finiteVector('N', N);
+  finiteVector('E', E);
   roughness(alpha);
   if (f0 !== undefined) inRange('f0', f0, 0, 1);
   const nl = dot(N, L),
@@ -237,7 +254,8 @@ function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: 
  * of normals of the paper's frame (eye and light at infinity), each normalised to 1 at N = H, weighted by
  * solid angle (graded Gauss–Legendre, hemisphere.ts). The reference is D(N·H)/D(1) ('beckmann'), or the
  * Cook–Torrance radiance D·G/(4 N·E) over its value at N = H ('cookTorrance'; [L,E] < 180°, since N·E = 0 at
- * N = H there). Throws a RangeError for bad options or r = 0 (no lobe).
+ * N = H there). Throws a RangeError for bad options, r = 0 (no lobe), or [L,E] = 180° with the cut-off
+ * (no normal is lit: every lobe is 0).
  */
 export function compareToReference(options: ReferenceOptions): ReferenceComparison {
   const o: Required<ReferenceOptions> = {
@@ -252,6 +270,10 @@ export function compareToReference(options: ReferenceOptions): ReferenceComparis
   }
   if (o.reference === 'cookTorrance' && o.leDeg === 180) {
     throw new RangeError('le must be below 180 for the cookTorrance reference, got 180');
+  }
+  // N·L = −N·E ≤ 0 for every normal at 180°: the cut-off zeroes all three lobes, and relL2 would be 0/0.
+  if (o.cutoff && o.leDeg === 180) {
+    throw new RangeError('le must be below 180 with the cut-off, which zeroes every lobe there, got 180');
   }
   const n = o.f * o.r;
   if (!(n > 0)) throw new RangeError(`f·r must be above 0 for a lobe, got ${n}`);

@@ -28,6 +28,14 @@ export function exponent(name: string, value: number): number {
   return inRange(name, value, 0, Number.MAX_VALUE);
 }
 
+/** Throws unless every component of `v` is a finite number; returns it. */
+export function finiteVector(name: string, v: ReadonlyVec3): ReadonlyVec3 {
+  if (!(Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]))) {
+    throw new RangeError(`${name} must be a finite vector, got [${v.join(', ')}]`);
+  }
+  return v;
+}
+
 /**
  * out = v/|v|, for vectors given unnormalised (the paper writes [-1,1,0] for its unit vector).
  * Throws a RangeError for a zero or non-finite vector, whose direction is undefined.

@@ -89,7 +89,7 @@ describe('beckmannD and the exponent mapping', () => {
   it('is 0 for N·H ≤ 0 and rejects a bad α', () => {
     expect(beckmannD(0, 0.3)).toBe(0);
     expect(beckmannD(-0.5, 0.3)).toBe(0);
-    expect(() => beckmannD(0.5, 0)).toThrow(/alpha must be above 0/);
+    expect(() => beckmannD(0.5, 0)).toThrow(/alpha must be at least 1e-150/);
     expect(() => beckmannD(NaN, 0.3)).toThrow(/nh must be a finite number/);
     expect(() => alphaFromBlinnExponent(-1)).toThrow(/n must be in/);
   });

@@ -32,7 +32,7 @@
  *
  * Also `maxPixelError90`: Table 3's [L,E] = 90° column in closed form (see its comment).
  */
-import { acosDeg, cosDeg, sinDeg } from './angles.ts';
+import { cosDeg, sinDeg } from './angles.ts';
 import {
   hemisphereRule,
   integrateHemisphere,
@@ -41,10 +41,10 @@ import {
   type HemisphereRule,
 } from './hemisphere.ts';
 import { yCoplanar } from './errors.ts';
-import { maxPixelError, type MaxError } from './maxima.ts';
-import { argmaxP, bisectWhere, minimise1D } from './minimise.ts';
+import { maxPixelError, nuFromS, type MaxError } from './maxima.ts';
+import { argmaxAngle, bisectWhere, minimise1D } from './minimise.ts';
 import { clampedPow } from './models.ts';
-import { exponent, inRange } from './validate.ts';
+import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
 /** The range of f searched by `bestFactor`: [1/16, 16]. */
 export const F_RANGE: readonly [number, number] = [1 / 16, 16];
@@ -73,8 +73,8 @@ function rmsWithRule(rule: HemisphereRule, leDeg: number, r: number, f: number):
     nhCut = negligibleBelow(n);
   const sq = integrateHemisphere(rule, (nx, _ny, nz) => {
     // R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1]; N·H with H = [−sin(a/2), 0, cos(a/2)].
-    const re = 2 * nz * (nx * lx + nz * lz) - lz,
-      nh = nx * hx + nz * hz;
+    const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
+      nh = Math.min(1, nx * hx + nz * hz);
     if (re <= reCut && nh <= nhCut) return 0;
     const y = 255 * (clampedPow(re, r) - clampedPow(nh, n));
     return y * y;
@@ -91,8 +91,7 @@ function rmsWithRule(rule: HemisphereRule, leDeg: number, r: number, f: number):
  */
 export function rmsPixelError(leDeg: number, r: number, f = 4): number {
   inRange('le', leDeg, 0, 180);
-  exponent('r', r);
-  exponent('f', f);
+  sampledExponents(r, f);
   return rmsWithRule(ruleFor(leDeg, r, f), leDeg, r, f);
 }
 
@@ -150,6 +149,7 @@ export function bestFactor(leDeg: number, r: number, metric: 'max' | 'rms' = 'ma
   if (metric !== 'max' && metric !== 'rms') {
     throw new RangeError(`metric must be 'max' or 'rms', got ${String(metric)}`);
   }
+  if (metric === 'rms') sampledExponents(r, F_RANGE[1]);
   if (r === 0) return { f: F_RANGE[0], error: 0, fLow: F_RANGE[0], fHigh: F_RANGE[1] };
   return metric === 'max' ? bestForMax(leDeg, r) : bestForRms(leDeg, r);
 }
@@ -178,19 +178,19 @@ export function bestFactorLimit(leDeg: number): { f: number; error: number } {
  */
 export function maxPixelError90(r: number, f = 4): MaxError {
   exponent('r', r);
-  exponent('f', f);
+  const n = blinnExponentOf(r, f);
   if (r === 0) return { value: 0, phiDeg: 45, thetaDeg: 90 };
   let up = 0,
-    pUp = 0;
+    sUp = 0;
   if (f > 2) {
     const t = Math.pow(2 / f, 1 / (f / 2 - 1));
     up = 255 * t * (1 - 2 / f);
-    pUp = Math.pow(t, 1 / (2 * r));
+    // cos^{2r} ν = t: sin²(ν/2) = (1 − t^{1/(2r)})/2, kept exact for large r.
+    sUp = -Math.expm1(Math.log(t) / (2 * r)) / 2;
   }
-  const n = f * r;
-  const lower = (p: number) => yCoplanar(p, r, n);
-  const pLo = argmaxP((p) => -lower(p), Math.max(n, r, 1));
-  const lo = lower(pLo);
-  if (up >= -lo) return { value: up, phiDeg: 45, thetaDeg: acosDeg(Math.sqrt(1 - pUp * pUp)) };
-  return { value: lo, phiDeg: 45 + acosDeg(pLo), thetaDeg: 90 };
+  const lower = (p: number, s: number) => yCoplanar(p, s, r, n);
+  const at = argmaxAngle((p, s) => -lower(p, s), Math.max(n, r, 1));
+  const lo = lower(at.p, at.s);
+  if (up >= -lo) return { value: up, phiDeg: 45, thetaDeg: 90 - nuFromS(sUp) };
+  return { value: lo, phiDeg: 45 + nuFromS(at.s), thetaDeg: 90 };
 }

@@ -4,22 +4,39 @@
  */
 import { cosDeg, DEG, sinDeg } from './angles.ts';
 import { clampedPow } from './models.ts';
-import { exponent, finite, inRange, integerInRange } from './validate.ts';
+import { blinnExponentOf, exponent, finite, inRange, integerInRange } from './validate.ts';
+
+/** (1 − d)^e as exp(e·log1p(−d)): exact where 1 − d rounds (near the highlight); 0 for d ≥ 1 (1 if e = 0). */
+export function powOneMinus(d: number, e: number): number {
+  return d <= 0 ? 1 : d < 1 ? Math.exp(e * Math.log1p(-d)) : e === 0 ? 1 : 0;
+}
+
+/** sin²ν at the angle ν from H given as p = cos ν and s = sin²(ν/2), from whichever keeps its precision. */
+export function sinSquared(p: number, s: number): number {
+  return s < 0.25 ? 4 * s * (1 - s) : (1 - p) * (1 + p);
+}
+
+/** p^n = cos^n ν, from whichever of p and s keeps its precision. */
+export function cosPow(p: number, s: number, n: number): number {
+  return s < 0.25 ? powOneMinus(2 * s, n) : clampedPow(p, n);
+}
 
 /**
- * Y⁻(p) = 255((2p² − 1)^r − p^n): Figure 5's Y for the coplanar normal with N·H = p, where R·E = 2p² − 1
- * (eq. 3), both clamped at 0; the negated eq. 6 with n = fr. Unchecked (an inner-loop kernel).
+ * Y⁻ = 255((cos 2ν)^r − cos^n ν): Figure 5's Y for the coplanar normal at ν from H (N·H = p = cos ν,
+ * s = sin²(ν/2)), where R·E = 2p² − 1 = 1 − 2sin²ν (eq. 3), both clamped at 0; the negated eq. 6 with
+ * n = fr. Exact for any exponent (no dot product rounds to 1 + ε). Unchecked (an inner-loop kernel).
  */
-export function yCoplanar(p: number, r: number, n: number): number {
-  return 255 * (clampedPow(2 * p * p - 1, r) - clampedPow(p, n));
+export function yCoplanar(p: number, s: number, r: number, n: number): number {
+  return 255 * (powOneMinus(2 * sinSquared(p, s), r) - cosPow(p, s, n));
 }
 
 /** Eq. 6 / Table 2: 255(cos^{fr} ν − cos^r ρ) with ν = ρ/2 (coplanar L, N, E), cos ρ clamped at 0. */
 export function coplanarPixelError(rhoDeg: number, r: number, f = 4): number {
   inRange('rho', rhoDeg, 0, 180);
   exponent('r', r);
-  exponent('f', f);
-  return 0 - yCoplanar(Math.cos((rhoDeg * DEG) / 2), r, f * r); // 0 − y: never −0
+  const n = blinnExponentOf(r, f);
+  const s = Math.sin((rhoDeg * DEG) / 4) ** 2;
+  return 0 - yCoplanar(Math.cos((rhoDeg * DEG) / 2), s, r, n); // 0 − y: never −0
 }
 
 /** Options of the error surface: [L,E] in degrees, r, f, grid size, and the optional N·L ≤ 0 cut-off. */
@@ -40,11 +57,12 @@ export interface ErrorSurface {
 }
 
 /** Checks the surface options, returning them with defaults filled in. */
-function surfaceOptions(o: SurfaceOptions): Required<SurfaceOptions> {
+function surfaceOptions(o: SurfaceOptions): Required<SurfaceOptions> & { n: number } {
   return {
     leDeg: inRange('le', o.leDeg, 0, 180),
     r: exponent('r', o.r),
     f: exponent('f', o.f ?? 4),
+    n: blinnExponentOf(o.r, o.f ?? 4),
     nPhi: integerInRange('nPhi', o.nPhi, 2, 1 << 14),
     nTheta: integerInRange('nTheta', o.nTheta, 2, 1 << 14),
     cutoff: o.cutoff ?? false,
@@ -98,9 +116,11 @@ function errorRow(
     const nx = -st * (cosPhi[i] as number),
       nz = st * (sinPhi[i] as number);
     const nl = nx * lx + nz * lz;
-    // pixelError, inlined: R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], and N·H = N·[hx, 0, hz].
-    const y =
-      cutoff && nl <= 0 ? 0 : 255 * (clampedPow(2 * nz * nl - lz, r) - clampedPow(nx * hx + nz * hz, n));
+    // pixelError, inlined: R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], and N·H = N·[hx, 0, hz],
+    // each clamped to 1 where it is formed (a rounding to 1 + ε, raised to a huge exponent, would overflow).
+    const re = Math.min(1, 2 * nz * nl - lz),
+      nh = Math.min(1, nx * hx + nz * hz);
+    const y = cutoff && nl <= 0 ? 0 : 255 * (clampedPow(re, r) - clampedPow(nh, n));
     z[row + i] = y;
     z[mirror + i] = y;
   }
@@ -112,7 +132,7 @@ function errorRow(
  * through N·L and N·E), so rows θ and 180° − θ are computed once. Pass `out` to reuse its arrays.
  */
 export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): ErrorSurface {
-  const { leDeg, r, f, nPhi, nTheta, cutoff } = surfaceOptions(options);
+  const { leDeg, r, n, nPhi, nTheta, cutoff } = surfaceOptions(options);
   const { phiDeg, thetaDeg, z, cosPhi, sinPhi } = surfaceGrid(nPhi, nTheta, out);
   // L = [−sin a, 0, cos a] and N·H = N·(L+E)/|L+E| with (L+E)/|L+E| = [−sin(a/2), 0, cos(a/2)], exact up
   // to a = 180° (and exact at 0°, 90°, 180°: at 180° N·L = −N_z must not round above 0 on the border).
@@ -123,7 +143,7 @@ export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): Error
   const half = nTheta >> 1;
   for (let j = 0; j < nTheta - half; j++) {
     const st = sinDeg(thetaDeg[j] as number);
-    errorRow(z, j * nPhi, (nTheta - 1 - j) * nPhi, st, cosPhi, sinPhi, lx, lz, hx, hz, r, f * r, cutoff);
+    errorRow(z, j * nPhi, (nTheta - 1 - j) * nPhi, st, cosPhi, sinPhi, lx, lz, hx, hz, r, n, cutoff);
   }
   return { phiDeg, thetaDeg, z };
 }

@@ -26,7 +26,7 @@ import type { MaxError } from './maxima.ts';
 import { maxPixelError } from './maxima.ts';
 import { bisectWhere } from './minimise.ts';
 import { clampedPow } from './models.ts';
-import { exponent, finite, inRange, integerInRange } from './validate.ts';
+import { blinnExponentOf, exponent, finite, inRange, integerInRange, sampledExponents } from './validate.ts';
 
 /** The scene of a finite-distance error: [L,E], r, f, the eye and light distances, the N·L cut-off. */
 export interface FiniteOptions {
@@ -76,12 +76,12 @@ function distance(name: string, d: number): number {
 function sceneOf(o: FiniteOptions): Scene {
   const leDeg = inRange('le', o.leDeg, 0, 180),
     r = exponent('r', o.r),
-    f = exponent('f', o.f ?? 4);
+    n = blinnExponentOf(r, o.f ?? 4);
   const eyeDist = distance('eyeDist', o.eyeDist ?? Infinity),
     lightDist = distance('lightDist', o.lightDist ?? Infinity);
   return {
     r,
-    n: f * r,
+    n,
     cutoff: o.cutoff ?? false,
     eyeInf: eyeDist === Infinity,
     eyeDist,
@@ -127,7 +127,8 @@ function sceneY(s: Scene, nx: number, ny: number, nz: number): number {
   }
   const nl = nx * lx + ny * ly + nz * lz;
   if (s.cutoff && nl <= 0) return 0;
-  const re = 2 * en * nl - (lx * ex + ly * ey + lz * ez);
+  // Both dot products are clamped to 1 where they are formed (see errorSurface).
+  const re = Math.min(1, 2 * en * nl - (lx * ex + ly * ey + lz * ez));
   let nh: number;
   if (s.eyeInf && s.lightInf) nh = nx * s.hx + nz * s.hz;
   else {
@@ -137,6 +138,7 @@ function sceneY(s: Scene, nx: number, ny: number, nz: number): number {
     const h2 = hx * hx + hy * hy + hz * hz;
     nh = h2 > 0 ? (nl + en) / Math.sqrt(h2) : 0;
   }
+  nh = Math.min(1, nh);
   return 255 * (clampedPow(re, s.r) - clampedPow(nh, s.n));
 }
 
@@ -226,6 +228,7 @@ const STARTS = 4;
 export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   const s = sceneOf(options);
   if (s.eyeInf && s.lightInf) return maxPixelError(options.leDeg, s.r, options.f ?? 4, s.cutoff);
+  sampledExponents(s.r, options.f ?? 4);
   if (s.r === 0) return { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
   const step = gridStepDeg(s);
   const nP = Math.min(4096, Math.ceil(180 / step)) + 1,

@@ -2,11 +2,17 @@
  * The shared math of Fisher & Woo, "R.E versus N.H Specular Highlights" (Graphics Gems IV, 1994).
  * Pure TypeScript, no DOM: used by every view, the tables command, the tests and other projects' tests.
  * Angles are in degrees at this boundary.
+ *
+ * Large exponents: every dot product is clamped to [−1, 1] where it is formed, so every Y stays within
+ * [−255, 255]; maxPixelError, maxPixelError90 and bestFactor('max') work in the angle from H and are exact
+ * for every finite r and f·r; the samplers (rmsPixelError, bestFactor('rms'), compareToReference, and
+ * maxPixelErrorFinite at finite distances) reject r or f·r above MAX_SAMPLED_EXPONENT = 1e8, past which
+ * the rounding of their dot products dominates. An f·r that overflows to Infinity is rejected everywhere.
  */
 export * as vec3 from './vec3.ts';
 export { DEG, acosDeg } from './angles.ts';
 export type { Vec3, ReadonlyVec3 } from './vec3.ts';
-export { unit } from './validate.ts';
+export { unit, MAX_SAMPLED_EXPONENT } from './validate.ts';
 export {
   reflectLight,
   reflectEye,

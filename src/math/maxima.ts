@@ -16,17 +16,29 @@
  * w = p^m (m = the larger exponent, which spreads the highlight's narrow peak evenly over w) refined by
  * golden-section search. A test checks the reduction against a brute-force search over (φ, θ).
  */
-import { acosDeg, cosDeg, DEG } from './angles.ts';
-import { argmaxP } from './minimise.ts';
-import { yCoplanar } from './errors.ts';
-import { clampedPow } from './models.ts';
-import { exponent, inRange } from './validate.ts';
+import { cosDeg, DEG } from './angles.ts';
+import { argmaxAngle } from './minimise.ts';
+import { cosPow, powOneMinus, sinSquared, yCoplanar } from './errors.ts';
+import { blinnExponentOf, exponent, inRange } from './validate.ts';
 
 /** The extreme of Y with the largest magnitude (signed) and where it lies in the paper's frame. */
 export interface MaxError {
   value: number;
   phiDeg: number;
   thetaDeg: number;
+}
+
+/**
+ * Y⁺ = 255((1 − 2cos²β·sin²ν)^r − cos^n ν): Y on the meridian through H at ν from H (p = cos ν,
+ * s = sin²(ν/2)), where R·E = 2cos²β·p² − cos 2β = 1 − 2cos²β·sin²ν (eq. 7), exact for any exponent.
+ */
+export function yMeridian(p: number, s: number, cb2: number, r: number, n: number): number {
+  return 255 * (powOneMinus(2 * cb2 * sinSquared(p, s), r) - cosPow(p, s, n));
+}
+
+/** ν in degrees from s = sin²(ν/2). */
+export function nuFromS(s: number): number {
+  return (2 * Math.asin(Math.sqrt(s))) / DEG;
 }
 
 /**
@@ -46,37 +58,37 @@ function nearGrazing(n: number): number {
  * cut-off, which then zeroes every normal). r = 0 (both models constant 1) gives 0 at the highlight.
  * With the cut-off the largest Y may be a supremum, approached as N → ŷ on the boundary N·L = 0 (past
  * [L,E] = 90°, when f·r is small): that supremum is returned, at a drawn normal attaining it to 0.01.
- * Throws a RangeError for [L,E] outside [0°, 180°] or a negative or non-finite r or f.
+ * Exact for every finite exponent (computed in the angle from H, no dot product to round past 1).
+ * Throws a RangeError for [L,E] outside [0°, 180°], a negative or non-finite r or f, or f·r = Infinity.
  */
 export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): MaxError {
   inRange('le', leDeg, 0, 180);
   exponent('r', r);
-  exponent('f', f);
-  const n = f * r;
+  const n = blinnExponentOf(r, f);
   const cb = cosDeg(leDeg / 2),
-    cb2 = cb * cb,
-    cosLe = cosDeg(leDeg);
+    cb2 = cb * cb;
   const phiH = 90 - leDeg / 2;
   if (r === 0 || (cutoff && leDeg === 180)) return { value: 0, phiDeg: phiH, thetaDeg: 90 };
   const m = Math.max(n, r, 1);
-  const upper = (p: number) => 255 * (clampedPow(2 * cb2 * p * p - cosLe, r) - clampedPow(p, n));
-  const lower = (p: number) => yCoplanar(p, r, n);
+  const upper = (p: number, s: number) => yMeridian(p, s, cb2, r, n);
+  const lower = (p: number, s: number) => yCoplanar(p, s, r, n);
   // The meridian is searched from p = 0 even with the cut-off, which zeroes that one normal (N = ŷ, N·L = 0):
   // when Y⁺ is largest there, its value is a supremum approached as p → 0, returned at a p that attains it
   // to 0.01. The plane's search starts at p = sin β, a drawn normal.
-  const pMeridian = argmaxP(upper, m, 0);
-  const atPole = cutoff && upper(0) >= upper(pMeridian);
-  const pUp = atPole ? nearGrazing(n) : pMeridian,
-    yUp = upper(atPole ? 0 : pMeridian);
-  const pLo = argmaxP((p) => -lower(p), m, cutoff ? Math.sin((leDeg * DEG) / 2) : 0),
-    yLo = lower(pLo);
+  const up = argmaxAngle(upper, m);
+  const atPole = cutoff && upper(0, 0.5) >= upper(up.p, up.s);
+  const lo = argmaxAngle((p, s) => -lower(p, s), m, cutoff ? Math.sin((leDeg * DEG) / 2) : 0);
+  const yUp = atPole ? upper(0, 0.5) : upper(up.p, up.s),
+    yLo = lower(lo.p, lo.s);
   if (yUp >= -yLo) {
-    // N = p·H + √(1 − p²)·ŷ: θ = atan2(p, √(1 − p²)), on the meridian through H (exact for p near 0 too).
-    return { value: yUp, phiDeg: phiH, thetaDeg: Math.atan2(pUp, Math.sqrt(1 - pUp * pUp)) / DEG };
+    // N = p·H + √(1 − p²)·ŷ on the meridian through H: θ = 90° − ν, or atan2(p, √(1 − p²)) near the pole.
+    const p = atPole ? nearGrazing(n) : up.p;
+    const thetaDeg = up.s < 0.25 && !atPole ? 90 - nuFromS(up.s) : Math.atan2(p, Math.sqrt(1 - p * p)) / DEG;
+    return { value: yUp, phiDeg: phiH, thetaDeg };
   }
-  // N coplanar with L and E at ν = acos p from H: on the side away from L (always inside φ ≤ 180°), or,
-  // with the cut-off, on L's side, where N·L = cos(β − ν) > 0 for every p ≥ sin β searched (the other
-  // side's N·L = cos(β + ν) reaches 0 at that end).
-  const nu = acosDeg(pLo);
+  // N coplanar with L and E at ν from H: on the side away from L (always inside φ ≤ 180°), or, with the
+  // cut-off, on L's side, where N·L = cos(β − ν) > 0 for every p ≥ sin β searched (the other side's
+  // N·L = cos(β + ν) reaches 0 at that end).
+  const nu = nuFromS(lo.s);
   return { value: yLo, phiDeg: cutoff ? Math.max(0, phiH - nu) : phiH + nu, thetaDeg: 90 };
 }

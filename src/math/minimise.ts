@@ -61,21 +61,31 @@ export function minimise1D(
 }
 
 /**
- * The p in [pMin, 1] maximising g: minimise1D in w = p^m (m, the larger exponent, spreads a narrow peak
- * near p = 1 over w) and in p itself (a peak at small p, which w = p^m squeezes below resolution, and
- * where pMin^m underflows), the better of the two.
+ * A point at angle ν from the highlight, given twice so that each end keeps full precision: p = cos ν
+ * (exact near ν = 90°) and s = sin²(ν/2) = (1 − p)/2 (exact near ν = 0, where 1 − p rounds).
  */
-export function argmaxP(g: (p: number) => number, m: number, pMin = 0): number {
-  const inv = 1 / m;
-  const inW = Math.max(
-    pMin,
-    Math.pow(
-      minimise1D((w) => -g(Math.pow(w, inv)), Math.pow(pMin, m), 1, 64, 1e-12),
-      inv,
-    ),
-  );
-  const inP = minimise1D((p) => -g(p), pMin, 1, 64, 1e-12);
-  return g(inP) > g(inW) ? inP : inW;
+export interface AnglePoint {
+  p: number;
+  s: number;
+}
+
+/**
+ * The point with p in [pMin, 1] maximising g(p, s): minimise1D in w = p^m (m, the larger exponent,
+ * spreads a narrow peak near p = 1 over w; s = −expm1(log w / m)/2 keeps its precision however large m
+ * is) and in p itself (a peak at small p, which w = p^m squeezes below resolution, and where pMin^m
+ * underflows), the better of the two.
+ */
+export function argmaxAngle(g: (p: number, s: number) => number, m: number, pMin = 0): AnglePoint {
+  const fromW = (w: number): AnglePoint => {
+    const s = w > 0 ? -Math.expm1(Math.log(w) / m) / 2 : 0.5;
+    return s <= (1 - pMin) / 2 ? { p: 1 - 2 * s, s } : { p: pMin, s: (1 - pMin) / 2 };
+  };
+  const fromP = (p: number): AnglePoint => ({ p, s: (1 - p) / 2 });
+  const at = (q: AnglePoint) => g(q.p, q.s);
+  const wMin = pMin > 0 ? Math.exp(m * Math.log(pMin)) : 0;
+  const inW = fromW(minimise1D((w) => -at(fromW(w)), wMin, 1, 64, 1e-12));
+  const inP = fromP(minimise1D((p) => -g(p, (1 - p) / 2), pMin, 1, 64, 1e-12));
+  return at(inP) > at(inW) ? inP : inW;
 }
 
 /**

@@ -1,12 +1,12 @@
 /**
  * The two specular models (section "Some History"): Phong's (R·E)^r and Blinn's (N·H)^n. Negative dot
- * products are clamped to 0, and 0^0 = 1, so an exponent of 0 gives a constant 1. With `cutoff`, the term
+ * products are clamped to 0 and those past 1 (a rounding of unit vectors) to 1, and 0^0 = 1, so an exponent of 0 gives a constant 1. With `cutoff`, the term
  * is 0 where N·L ≤ 0, as most renderers do (the discontinuity the paper points out in Figure 2).
  * The GLSL chunks in src/shaders mirror these functions under the same names. The three model functions
  * check their arguments (a RangeError names a non-finite dot product or a negative or non-finite exponent);
  * the inner loops of errors.ts call clampedPow on numbers already checked.
  */
-import { exponent, finite } from './validate.ts';
+import { blinnExponentOf, exponent, finite } from './validate.ts';
 
 /**
  * max(x, 0)^e for e ≥ 0, with 0^0 = 1. Computed as exp(e·log x), as GLSL's pow is (via exp2/log2): in V8
@@ -20,18 +20,19 @@ export function clampedPow(x: number, e: number): number {
 export function phongSpecular(re: number, r: number, nl = 1, cutoff = false): number {
   finite('re', re);
   exponent('r', r);
-  return cutoff && finite('nl', nl) <= 0 ? 0 : clampedPow(re, r);
+  return cutoff && finite('nl', nl) <= 0 ? 0 : clampedPow(Math.min(1, re), r);
 }
 
 /** (max(N·H, 0))^n, or 0 where `cutoff` and N·L ≤ 0: Blinn's N.H model. */
 export function blinnSpecular(nh: number, n: number, nl = 1, cutoff = false): number {
   finite('nh', nh);
   exponent('n', n);
-  return cutoff && finite('nl', nl) <= 0 ? 0 : clampedPow(nh, n);
+  return cutoff && finite('nl', nl) <= 0 ? 0 : clampedPow(Math.min(1, nh), n);
 }
 
 /** Figure 5's signed pixel error Y = 255((R·E)^r − (N·H)^{fr}), both terms clamped (and cut off) as above. */
 export function pixelError(re: number, nh: number, r: number, f: number, nl = 1, cutoff = false): number {
-  exponent('f', f);
-  return 255 * (phongSpecular(re, r, nl, cutoff) - blinnSpecular(nh, f * r, nl, cutoff));
+  exponent('r', r);
+  const n = blinnExponentOf(r, f);
+  return 255 * (phongSpecular(re, r, nl, cutoff) - blinnSpecular(nh, n, nl, cutoff));
 }

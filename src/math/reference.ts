@@ -33,7 +33,14 @@ import { cosDeg, sinDeg } from './angles.ts';
 import { hemisphereRule, lobeWidth, negligibleBelow, type HemisphereRule } from './hemisphere.ts';
 import { clampedPow } from './models.ts';
 import { dot, type ReadonlyVec3 } from './vec3.ts';
-import { exponent, finite, finiteVector, inRange } from './validate.ts';
+import {
+  exponent,
+  finite,
+  finiteVector,
+  inRange,
+  MAX_SAMPLED_EXPONENT,
+  sampledExponents,
+} from './validate.ts';
 import { ehDot, nhDot } from './vectors.ts';
 
 /** The smallest roughness accepted: α² = 1e−300 is still a normal double, and D's peak 1/(πα²) finite. */
@@ -55,8 +62,9 @@ export function beckmannD(nh: number, alpha: number): number {
   finite('nh', nh);
   roughness(alpha);
   if (nh <= 0) return 0;
+  const c = Math.min(1, nh);
   // The 1/c⁴ is taken inside the exponential, so a c⁴ that underflows cannot give 0/0 (as the GLSL mirror).
-  const c2 = Math.max(nh * nh, 1e-300),
+  const c2 = Math.max(c * c, 1e-300),
     a2 = alpha * alpha;
   return Math.exp((c2 - 1) / (a2 * c2) - 2 * Math.log(c2)) / (Math.PI * a2);
 }
@@ -123,7 +131,7 @@ export function cookTorrance(
 /** Lewis 1994's energy-conserving ("modified") Phong BRDF (r + 2)/(2π)·max(R·E, 0)^r. */
 export function normalizedPhong(re: number, r: number): number {
   finite('re', re);
-  return ((exponent('r', r) + 2) / (2 * Math.PI)) * clampedPow(re, r);
+  return ((exponent('r', r) + 2) / (2 * Math.PI)) * clampedPow(Math.min(1, re), r);
 }
 
 /** Which normalisation of Blinn–Phong: microfacet D, exact BRDF (Giesen 2009), or (n + 8)/(8π) (RTR3). */
@@ -141,7 +149,7 @@ export function blinnPhongNormalization(n: number, kind: BlinnPhongNormalization
 /** Normalised Blinn–Phong k·max(N·H, 0)^n with k from blinnPhongNormalization(n, kind). */
 export function normalizedBlinnPhong(nh: number, n: number, kind: BlinnPhongNormalization = 'ndf'): number {
   finite('nh', nh);
-  return blinnPhongNormalization(n, kind) * clampedPow(nh, n);
+  return blinnPhongNormalization(n, kind) * clampedPow(Math.min(1, nh), n);
 }
 
 /**
@@ -225,8 +233,8 @@ function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: 
       const nx = -st * (cosPhi[i] as number),
         nz = st * (sinPhi[i] as number);
       const nl = nx * lx + nz * lz,
-        re = 2 * nz * nl - lz,
-        nh = nx * hx + nz * hz;
+        re = Math.min(1, 2 * nz * nl - lz),
+        nh = Math.min(1, nx * hx + nz * hz);
       if (re <= reCut && nh <= nhCut) continue;
       const off = o.cutoff && nl <= 0;
       const pRe = off ? 0 : clampedPow(re, o.r),
@@ -260,7 +268,7 @@ function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: 
 export function compareToReference(options: ReferenceOptions): ReferenceComparison {
   const o: Required<ReferenceOptions> = {
     leDeg: inRange('le', options.leDeg, 0, 180),
-    r: exponent('r', options.r),
+    r: inRange('r', options.r, 0, MAX_SAMPLED_EXPONENT),
     f: exponent('f', options.f ?? 4),
     reference: options.reference ?? 'beckmann',
     cutoff: options.cutoff ?? false,
@@ -275,7 +283,7 @@ export function compareToReference(options: ReferenceOptions): ReferenceComparis
   if (o.cutoff && o.leDeg === 180) {
     throw new RangeError('le must be below 180 with the cut-off, which zeroes every lobe there, got 180');
   }
-  const n = o.f * o.r;
+  const n = sampledExponents(o.r, o.f);
   if (!(n > 0)) throw new RangeError(`f·r must be above 0 for a lobe, got ${n}`);
   const alpha = alphaFromBlinnExponent(n);
   const rule = hemisphereRule(90 - o.leDeg / 2, lobeWidth(n, o.r), 16, true);

@@ -36,6 +36,25 @@ export function finiteVector(name: string, v: ReadonlyVec3): ReadonlyVec3 {
   return v;
 }
 
+/** Throws unless f and the N.H exponent f·r are finite and ≥ 0 (f·r can overflow to Infinity); returns f·r. */
+export function blinnExponentOf(r: number, f: number): number {
+  exponent('f', f);
+  return exponent('f·r', r * f);
+}
+
+/**
+ * The largest r and f·r the quadratures (and the finite-distance search) accept: their nodes are dot
+ * products, whose rounding (2ε) becomes a relative error of about 2ε·exponent in a power.
+ */
+export const MAX_SAMPLED_EXPONENT = 1e8;
+
+/** Checks r and f·r against MAX_SAMPLED_EXPONENT (a RangeError naming r or f·r); returns f·r. */
+export function sampledExponents(r: number, f: number): number {
+  inRange('r', r, 0, MAX_SAMPLED_EXPONENT);
+  exponent('f', f);
+  return inRange('f·r', r * f, 0, MAX_SAMPLED_EXPONENT);
+}
+
 /**
  * out = v/|v|, for vectors given unnormalised (the paper writes [-1,1,0] for its unit vector).
  * Throws a RangeError for a zero or non-finite vector, whose direction is undefined.

@@ -6,6 +6,11 @@
 import { acosDeg } from './angles.ts';
 import { dot, set, type ReadonlyVec3, type Vec3 } from './vec3.ts';
 
+/** x clamped to [−1, 1]: a dot product of unit vectors, where rounding may put it a few ulps outside. */
+function clampUnit(x: number): number {
+  return Math.min(1, Math.max(-1, x));
+}
+
 /** R = 2(L·N)N − L, the reflected light vector. */
 export function reflectLight(out: Vec3, L: ReadonlyVec3, N: ReadonlyVec3): Vec3 {
   const ln = dot(L, N);
@@ -43,7 +48,7 @@ export function halfVector(out: Vec3, L: ReadonlyVec3, E: ReadonlyVec3): Vec3 {
 
 /** R·E computed as L·M = 2(E·N)(L·N) − L·E (section "Motivations": one reflection per normal). */
 export function reDot(L: ReadonlyVec3, N: ReadonlyVec3, E: ReadonlyVec3): number {
-  return 2 * dot(E, N) * dot(L, N) - dot(L, E);
+  return clampUnit(2 * dot(E, N) * dot(L, N) - dot(L, E));
 }
 
 /**
@@ -51,7 +56,7 @@ export function reDot(L: ReadonlyVec3, N: ReadonlyVec3, E: ReadonlyVec3): number
  * throws a RangeError when L = −E.
  */
 export function nhDot(L: ReadonlyVec3, N: ReadonlyVec3, E: ReadonlyVec3): number {
-  return (dot(N, L) + dot(N, E)) / Math.sqrt(halfLengthSquared(L, E));
+  return clampUnit((dot(N, L) + dot(N, E)) / Math.sqrt(halfLengthSquared(L, E)));
 }
 
 /**
@@ -59,7 +64,7 @@ export function nhDot(L: ReadonlyVec3, N: ReadonlyVec3, E: ReadonlyVec3): number
  * L = −E (the limit of any H there).
  */
 export function ehDot(L: ReadonlyVec3, E: ReadonlyVec3): number {
-  return Math.sqrt(Math.max(0, (1 + dot(L, E)) / 2));
+  return Math.sqrt(Math.min(1, Math.max(0, (1 + dot(L, E)) / 2)));
 }
 
 /** α = [L, N] = [N, R] in degrees (Figure 1). */

@@ -17,9 +17,9 @@
  *    √(∫ Y² dΩ / 2π), by the graded Gauss–Legendre rule of hemisphere.ts; minimised over f by a scan and a
  *    golden-section refinement in log f.
  *
- * f is searched in F_RANGE = [1/16, 16]: wide enough for every [L,E] < 180° and r ≥ 1 we measured, where
- * the max-optimal f runs from about 4 at [L,E] = 0° down through 2 at 120° to below 1 past 150°.
- * A result at a bound means the optimum is at or beyond it.
+ * f is searched in factorRange([L,E]): F_RANGE = [1/16, 16], whose lower end follows the large-r optimum
+ * 4cos([L,E]/2) down past 172°; the max-optimal f runs from about 4 at [L,E] = 0° down through 2 at 120°
+ * to below 1 past 150°. A result at a bound means the optimum is at or beyond it.
  *
  * The large-r limit of the 'max' optimum is f* = 4 cos([L,E]/2) (`bestFactorLimit`). With p = cos ν and
  * x = rν², as r → ∞ the meridian branch becomes Y⁺/255 = e^{−2cos²β·x} − e^{−fx/2} = t − t^k
@@ -46,8 +46,19 @@ import { argmaxAngle, bisectWhere, minimise1D } from './minimise.ts';
 import { clampedPow } from './models.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
-/** The range of f searched by `bestFactor`: [1/16, 16]. */
+/** The range of f searched by `bestFactor` up to [L,E] = 172°: [1/16, 16] (past it, see factorRange). */
 export const F_RANGE: readonly [number, number] = [1 / 16, 16];
+
+/**
+ * The f searched at [L,E]: F_RANGE, its lower end lowered to cos([L,E]/2)/4 — a quarter of the large-r
+ * optimum 4cos([L,E]/2), which finite r only raises — once that falls below 1/16 (past ≈ 172°).
+ * [L,E] = 180° keeps F_RANGE: every f leaves the error 255 there.
+ */
+export function factorRange(leDeg: number): [number, number] {
+  inRange('le', leDeg, 0, 180);
+  const quarter = cosDeg(leDeg / 2) / 4;
+  return [leDeg < 180 ? Math.min(F_RANGE[0], quarter) : F_RANGE[0], F_RANGE[1]];
+}
 
 /** The best f, the error it leaves, and the interval of f attaining that error (fLow = f; fHigh = f unless flat). */
 export interface BestFactor {
@@ -119,7 +130,7 @@ function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: num
 
 /** The 'max' metric: the crossing of u and v, and the plateau of minimisers that may follow it. */
 function bestForMax(leDeg: number, r: number): BestFactor {
-  const [lo, hi] = F_RANGE;
+  const [lo, hi] = factorRange(leDeg);
   const fc = crossing(leDeg, r, lo, hi);
   // Just below the crossing v dominates, just above u: take the better side.
   const below = Math.max(lo, fc * (1 - 1e-12));
@@ -128,18 +139,21 @@ function bestForMax(leDeg: number, r: number): BestFactor {
   return { f: fBest, error, fLow: fBest, fHigh: plateauEnd(leDeg, r, fBest, hi, error) };
 }
 
-/** The 'rms' metric: scan and golden section in log f over F_RANGE, on one rule fine enough for f = 16. */
+/** The 'rms' metric: scan and golden section in log f over factorRange, on one rule fine enough for f = 16. */
 function bestForRms(leDeg: number, r: number): BestFactor {
   const rule = ruleFor(leDeg, r, F_RANGE[1]);
   const g = (lf: number) => rmsWithRule(rule, leDeg, r, Math.exp(lf));
-  const lf = minimise1D(g, Math.log(F_RANGE[0]), Math.log(F_RANGE[1]), 16, 1e-6);
+  const [lo, hi] = factorRange(leDeg).map(Math.log) as [number, number];
+  // 16 scan points over F_RANGE's factor of 256, as many per octave over a wider range.
+  const lf = minimise1D(g, lo, hi, Math.ceil((16 * (hi - lo)) / Math.log(256)), 1e-6);
   const f = Math.exp(lf);
   return { f, error: g(lf), fLow: f, fHigh: f };
 }
 
 /**
- * Issue 6: the f in F_RANGE minimising the largest |Y| over all normals ('max', Table 3's measure) or the
- * solid-angle RMS of Y ('rms'), and that error; the smallest minimiser when several f tie. r = 0 makes
+ * Issue 6: the f in factorRange([L,E]) minimising the largest |Y| over all normals ('max', Table 3's measure) or the
+ * solid-angle RMS of Y ('rms'), and that error; the smallest minimiser in that range when several f tie
+ * (for small r near 180° a plateau of minimisers may reach below it). r = 0 makes
  * Y ≡ 0 for every f (f = 1/16, fHigh = 16, error 0); so does [L,E] = 180° for 'max', with error 255.
  * Throws a RangeError for [L,E] outside [0°, 180°], a bad r, or an unknown metric.
  */

@@ -70,6 +70,7 @@ export {
 } from './hemisphere.ts';
 export {
   F_RANGE,
+  factorRange,
   bestFactor,
   bestFactorLimit,
   rmsPixelError,

@@ -32,18 +32,11 @@
  *
  * Also `maxPixelError90`: Table 3's [L,E] = 90° column in closed form (see its comment).
  */
-import { cosDeg, sinDeg } from './angles.ts';
-import {
-  hemisphereRule,
-  integrateHemisphere,
-  lobeWidth,
-  negligibleBelow,
-  type HemisphereRule,
-} from './hemisphere.ts';
+import { cosDeg } from './angles.ts';
 import { yCoplanar } from './errors.ts';
 import { maxPixelError, nuFromS, type MaxError } from './maxima.ts';
 import { argmaxAngle, bisectWhere, minimise1D } from './minimise.ts';
-import { clampedPow } from './models.ts';
+import { rmsNodes, rmsOnNodes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
 /** The range of f searched by `bestFactor` up to [L,E] = 172°: [1/16, 16] (past it, see factorRange). */
@@ -68,42 +61,17 @@ export interface BestFactor {
   fHigh: number;
 }
 
-/** The hemisphere rule for Y at [L,E] = leDeg, graded about H on the narrower lobe's scale for f ≤ fMax. */
-function ruleFor(leDeg: number, r: number, fMax: number): HemisphereRule {
-  return hemisphereRule(90 - leDeg / 2, lobeWidth(fMax * r, r), 16, true);
-}
-
-/** √(∫ Y² dΩ / 2π) with a given rule (inputs already checked). Y is even in N_y: the half rule serves. */
-function rmsWithRule(rule: HemisphereRule, leDeg: number, r: number, f: number): number {
-  const lx = 0 - sinDeg(leDeg),
-    lz = cosDeg(leDeg),
-    hx = 0 - sinDeg(leDeg / 2),
-    hz = cosDeg(leDeg / 2),
-    n = f * r;
-  const reCut = negligibleBelow(r),
-    nhCut = negligibleBelow(n);
-  const sq = integrateHemisphere(rule, (nx, _ny, nz) => {
-    // R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1]; N·H with H = [−sin(a/2), 0, cos(a/2)].
-    const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
-      nh = Math.min(1, nx * hx + nz * hz);
-    if (re <= reCut && nh <= nhCut) return 0;
-    const y = 255 * (clampedPow(re, r) - clampedPow(nh, n));
-    return y * y;
-  });
-  return Math.sqrt(Math.max(0, sq) / (2 * Math.PI));
-}
-
 /**
  * Issue 6: the RMS of Figure 5's Y over the hemisphere of normals, √(∫ Y² dΩ / 2π), dΩ = sin θ dθ dφ,
- * no N·L cut-off. [L,E] = 180° uses H's limit [−1, 0, 0]. Relative accuracy about 1e-9 when r and f·r are
- * at least 2 (tested against a brute-force grid); (R·E)^r is clamped along a curve that is no panel edge,
- * so for r < 2 the kink there costs accuracy: about 1e-5 at r = 1, 1e-2 at r = 1/2 (the paper calls
- * exponents below 5 not typical). Throws a RangeError for [L,E] outside [0°, 180°] or a bad r or f.
+ * no N·L cut-off. [L,E] = 180° uses H's limit [−1, 0, 0]. Every panel edge lies on a kink of Y² (where
+ * R·E or N·H is clamped) and the panels follow the lobe's width, so the relative accuracy is 1e-6 or better
+ * for every r ≥ 1 (tested against the exact 1-D integral at [L,E] = 0° and adaptive quadrature elsewhere).
+ * Throws a RangeError for [L,E] outside [0°, 180°], a bad r or f, or r or f·r above 1e8.
  */
 export function rmsPixelError(leDeg: number, r: number, f = 4): number {
   inRange('le', leDeg, 0, 180);
-  sampledExponents(r, f);
-  return rmsWithRule(ruleFor(leDeg, r, f), leDeg, r, f);
+  const n = sampledExponents(r, f);
+  return rmsOnNodes(rmsNodes(leDeg, r, n), n);
 }
 
 /** |maxPixelError| as a function of f (inputs already checked). */
@@ -141,8 +109,8 @@ function bestForMax(leDeg: number, r: number): BestFactor {
 
 /** The 'rms' metric: scan and golden section in log f over factorRange, on one rule fine enough for f = 16. */
 function bestForRms(leDeg: number, r: number): BestFactor {
-  const rule = ruleFor(leDeg, r, F_RANGE[1]);
-  const g = (lf: number) => rmsWithRule(rule, leDeg, r, Math.exp(lf));
+  const nodes = rmsNodes(leDeg, r, F_RANGE[1] * r);
+  const g = (lf: number) => rmsOnNodes(nodes, Math.exp(lf) * r);
   const [lo, hi] = factorRange(leDeg).map(Math.log) as [number, number];
   // 16 scan points over F_RANGE's factor of 256, as many per octave over a wider range.
   const lf = minimise1D(g, lo, hi, Math.ceil((16 * (hi - lo)) / Math.log(256)), 1e-6);

@@ -1,6 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { bestFactor, bestFactorLimit, F_RANGE, factorRange, maxPixelError } from '../../src/math/index.ts';
-import { bruteMaxError } from '../support/math-brute-force.ts';
+import {
+  bestFactor,
+  bestFactorLimit,
+  F_RANGE,
+  factorRange,
+  maxPixelError,
+  rmsPixelError,
+} from '../../src/math/index.ts';
+import { bruteMaxError, bruteRms, rmsAtZero } from '../support/math-brute-force.ts';
 
 describe('bestFactor near [L,E] = 180°, where the optimum falls below 1/16', () => {
   it('finds f ≈ 0.03 at (179°, r = 1000), better than f = 0.035 (243.81), a minimum by brute force', () => {
@@ -37,4 +44,35 @@ describe('bestFactor near [L,E] = 180°, where the optimum falls below 1/16', ()
     expect(bestFactorLimit(0)).toEqual({ f: 4, error: 0 });
     expect(bestFactorLimit(179).f).toBeCloseTo(4 * Math.cos((89.5 * Math.PI) / 180), 15);
   });
+});
+
+describe('rmsPixelError to 1e-6 relative for every r ≥ 1', () => {
+  const rel = (a: number, b: number) => Math.abs(a - b) / Math.abs(b);
+
+  it('equals the exact 1-D integral at [L,E] = 0° (Y depends on N·H alone there)', () => {
+    expect(rmsAtZero(1, 4)).toBeCloseTo(24.221697, 6);
+    for (const r of [1, 1.03, 1.5, 2, 5, 10, 100, 1000]) {
+      for (const f of [0.25, 1, 3.8, 4, 16]) {
+        expect(rel(rmsPixelError(0, r, f), rmsAtZero(r, f)), `(0, ${r}, ${f})`).toBeLessThan(1e-6);
+      }
+    }
+  }, 120_000);
+
+  it('agrees with nested adaptive quadrature in polar coordinates about H', () => {
+    const cases: [number, number, number][] = [
+      [90, 2, 1],
+      [66.5, 1.03, 3.8],
+      [179, 1000, 1],
+      [120, 1, 2],
+      [150, 40, 4],
+      [30, 1000, 16],
+      [170, 1.2, 0.5],
+      [180, 10, 4],
+      [45, 1, 0.25],
+      [100, 3, 16],
+    ];
+    for (const [le, r, f] of cases) {
+      expect(rel(rmsPixelError(le, r, f), bruteRms(le, r, f)), `(${le}, ${r}, ${f})`).toBeLessThan(1e-6);
+    }
+  }, 120_000);
 });

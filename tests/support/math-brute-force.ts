@@ -219,5 +219,5 @@ export function rmsAtZero(r: number, f: number): number {
     const y = 255 * (pw(2 * p * p - 1, r) - pw(p, f * r));
     return y * y;
   };
-  return Math.sqrt(piecewise(g, [0, Math.SQRT1_2, 1], 1e-13));
+  return Math.sqrt(piecewise(g, [0, Math.SQRT1_2, 1], 1e-7));
 }

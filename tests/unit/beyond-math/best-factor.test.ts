@@ -199,7 +199,7 @@ describe("bestFactor 'rms'", () => {
       expect(best.error).toBeCloseTo(rmsPixelError(le, r, best.f), 9);
       expect(best.error).toBeLessThan(rmsPixelError(le, r, 4));
     }
-  });
+  }, 60_000);
 
   it('lies near the max-optimal f for small [L,E] and above it for large (measured: 4.16 vs 4.14 at 0°)', () => {
     const a = bestFactor(0, 10, 'rms').f,

@@ -33,7 +33,7 @@
  * Also `maxPixelError90`: Table 3's [L,E] = 90° column in closed form (see its comment).
  */
 import { cosDeg } from './angles.ts';
-import { yCoplanar } from './errors.ts';
+import { yCoplanar } from './pixel-error.ts';
 import { maxPixelError, nuFromS, type MaxError } from './maxima.ts';
 import { argmaxAngle, bisectWhere, minimise1D } from './minimise.ts';
 import { rmsNodes, rmsOnNodes } from './rms-quadrature.ts';

@@ -21,7 +21,7 @@
  */
 import { cosDeg, DEG, sinDeg } from './angles.ts';
 import { lobeWidth } from './hemisphere.ts';
-import { surfaceGrid, type ErrorSurface } from './errors.ts';
+import { surfaceGrid, type ErrorSurface } from './pixel-error.ts';
 import type { MaxError } from './maxima.ts';
 import { maxPixelError } from './maxima.ts';
 import { bisectWhere } from './minimise.ts';

@@ -55,7 +55,7 @@ export {
   surfaceStats,
   type ErrorSurface,
   type SurfaceOptions,
-} from './errors.ts';
+} from './pixel-error.ts';
 export { maxPixelError, type MaxError } from './maxima.ts';
 export { coplanarExponentAt, leWhereStdReaches } from './thresholds.ts';
 export { PAPER_AXES, table1, table2, table3, computeTables, type TableAxes, type Tables } from './tables.ts';
@@ -105,4 +105,4 @@ export {
   type ReferenceOptions,
   type LobeDistance,
   type ReferenceComparison,
-} from './reference.ts';
+} from './physical-lobes.ts';

@@ -18,7 +18,7 @@
  */
 import { cosDeg, DEG } from './angles.ts';
 import { argmaxAngle } from './minimise.ts';
-import { cosPow, powOneMinus, sinSquared, yCoplanar } from './errors.ts';
+import { cosPow, powOneMinus, sinSquared, yCoplanar } from './pixel-error.ts';
 import { blinnExponentOf, exponent, inRange } from './validate.ts';
 
 /** The extreme of Y with the largest magnitude (signed) and where it lies in the paper's frame. */

@@ -2,7 +2,7 @@
  * The paper's Tables 1–3 computed by the module, in the shape of shared/paper/published-tables.json.
  * PAPER_AXES holds only the rows and columns the paper printed (its inputs); every value is computed.
  */
-import { coplanarPixelError } from './errors.ts';
+import { coplanarPixelError } from './pixel-error.ts';
 import { requiredF } from './identities.ts';
 import { maxPixelError } from './maxima.ts';
 

@@ -4,7 +4,7 @@
  * of Figure 5's surface (the paper's last section) reaches one. Both by a scan for the first crossing,
  * then bisection (firstCrossing): neither error need be monotone.
  */
-import { errorSurface, surfaceStats, type ErrorSurface } from './errors.ts';
+import { errorSurface, surfaceStats, type ErrorSurface } from './pixel-error.ts';
 import { maxPixelError } from './maxima.ts';
 import { firstCrossing } from './minimise.ts';
 import { exponent, finite, inRange } from './validate.ts';

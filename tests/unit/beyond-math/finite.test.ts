@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { errorSurface } from '../../../src/math/errors.ts';
+import { errorSurface } from '../../../src/math/pixel-error.ts';
 import {
   errorSurfaceFinite,
   highlightPoint,

@@ -13,7 +13,7 @@ import {
   normalizedPhong,
   schlickFresnel,
   threeJsBlinnPhong,
-} from '../../../src/math/reference.ts';
+} from '../../../src/math/physical-lobes.ts';
 import { bruteHemisphere, cpow, DEG, dot, rel, unit, type V } from './helpers.ts';
 
 // The surface normal is +z throughout; hemisphere.ts's rule (tested on its own) integrates over the unit

@@ -1,36 +1,8 @@
 /**
- * Issue 6, "The best factor": the f of eq. 4 that makes (N·H)^{fr} closest to (R·E)^r over all normals of
- * the paper's frame, for two measures of Figure 5's error Y = 255((R·E)^r − (N·H)^{fr}) (no N·L cut-off):
- *
- *  - 'max': the largest |Y| (Table 3's quantity, `maxPixelError`). By maxima.ts's reduction it is
- *    max(u(f), v(f)) with u = max Y⁺ on the meridian φ = 90° − [L,E]/2 and v = −min Y⁻ in the coplanar
- *    plane. For 0 < p < 1, p^{fr} falls as f grows, so Y⁺(p) and Y⁻(p) both rise with f: u is
- *    non-decreasing and v non-increasing in f. Their maximum is therefore unimodal (quasi-convex) in f and
- *    least where they cross, which a bisection on the sign of maxPixelError's signed extreme finds
- *    (positive ⇔ u ≥ v ⇔ f at or past the crossing) without any unimodality assumption of its own.
- *    u ≥ Y⁺(0) = 255·max(−cos[L,E], 0)^r (the grazing normal N = ŷ) whatever f is, and u equals it while
- *    f·r ≤ 2 and the main bump is lower, so for [L,E] near 180° the crossing can fall on that flat stretch
- *    and every f from the crossing to its end is optimal. f is always the smallest minimiser (the
- *    crossing); fHigh is the largest f whose error is within 1e-7 (relative) of it — above f·r = 2 u rises
- *    again, but only by a fraction of a pixel at first, so fHigh there is approximate.
- *  - 'rms': the root mean square of Y over the hemisphere of normals weighted by solid angle,
- *    √(∫ Y² dΩ / 2π), by the graded Gauss–Legendre rule of hemisphere.ts; minimised over f by a scan and a
- *    golden-section refinement in log f.
- *
- * f is searched in factorRange([L,E]): F_RANGE = [1/16, 16], whose lower end follows the large-r optimum
- * 4cos([L,E]/2) down past 172°; the max-optimal f runs from about 4 at [L,E] = 0° down through 2 at 120°
- * to below 1 past 150°. A result at a bound means the optimum is at or beyond it.
- *
- * The large-r limit of the 'max' optimum is f* = 4 cos([L,E]/2) (`bestFactorLimit`). With p = cos ν and
- * x = rν², as r → ∞ the meridian branch becomes Y⁺/255 = e^{−2cos²β·x} − e^{−fx/2} = t − t^k
- * (t = e^{−2cos²β·x}, k = f/(4cos²β)) and the coplanar one −Y⁻/255 = e^{−fx/2} − e^{−2x} = s^m − s
- * (s = e^{−2x}, m = f/4). Their maxima are u = k^{−k/(k−1)}(k − 1) and v = m^{m/(1−m)}(1 − m), and
- * u(k) = v(m) exactly when k = 1/m, i.e. f² = 16cos²β: f* = 4cos β, leaving the error 255·v(cos β).
- * At [L,E] = 120° (cos β = 1/2) the balance at f = 2 is exact for every r: with x = p², u and v become
- * ((1+x)/2)^r − x^r and x^r − (2x−1)^r, which x ↦ (1+x)/2 maps onto each other. Measured, the finite-r
- * optimum is 4cos β + c/r with c ≈ 1.33 at 0° and 0.42 at 90°.
- *
- * Also `maxPixelError90`: Table 3's [L,E] = 90° column in closed form (see its comment).
+ * The f of eq. 4 that makes (N·H)^{fr} closest to (R·E)^r over all normals, for the largest |Y| ('max',
+ * Table 3's measure: the crossing of the meridian and coplanar extremes, found by bisection) or the
+ * solid-angle RMS of Y ('rms'); the r → ∞ limit f = 4cos([L,E]/2); Table 3's 90° column in closed form.
+ * Derivations in src/math/NOTES.md ("The best factor").
  */
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
@@ -62,7 +34,7 @@ export interface BestFactor {
 }
 
 /**
- * Issue 6: the RMS of Figure 5's Y over the hemisphere of normals, √(∫ Y² dΩ / 2π), dΩ = sin θ dθ dφ,
+ * The RMS of Figure 5's Y over the hemisphere of normals, √(∫ Y² dΩ / 2π), dΩ = sin θ dθ dφ,
  * no N·L cut-off. [L,E] = 180° uses H's limit [−1, 0, 0]. Every panel edge lies on a kink of Y² (where
  * R·E or N·H is clamped) and the panels follow the lobe's width, so the relative accuracy is 1e-6 or better
  * for every r ≥ 1 (tested against the exact 1-D integral at [L,E] = 0° and adaptive quadrature elsewhere).
@@ -119,7 +91,7 @@ function bestForRms(leDeg: number, r: number): BestFactor {
 }
 
 /**
- * Issue 6: the f in factorRange([L,E]) minimising the largest |Y| over all normals ('max', Table 3's measure) or the
+ * The f in factorRange([L,E]) minimising the largest |Y| over all normals ('max', Table 3's measure) or the
  * solid-angle RMS of Y ('rms'), and that error; the smallest minimiser in that range when several f tie
  * (for small r near 180° a plateau of minimisers may reach below it). r = 0 makes
  * Y ≡ 0 for every f (f = 1/16, fHigh = 16, error 0); so does [L,E] = 180° for 'max', with error 255.
@@ -150,13 +122,9 @@ export function bestFactorLimit(leDeg: number): { f: number; error: number } {
 }
 
 /**
- * Table 3 at [L,E] = 90° in closed form. There cos²β = 1/2 and cos[L,E] = 0, so on the meridian φ = 45°
- * Y⁺ = 255(p^{2r} − p^{fr}); with t = p^{2r}, Y⁺ = 255(t − t^{f/2}), for f > 2 maximal at
- * t* = (2/f)^{1/(f/2 − 1)} with value 255·t*·(1 − 2/f) — 255/4 at f = 4 (t* = 1/2) for every r. For f ≤ 2,
- * Y⁺ ≤ 0 on the meridian (t^{f/2} ≥ t), so the largest magnitude is the coplanar minimum Y⁻ = −eq. 6
- * (negated Table 2), which has no closed form and is found numerically; it also wins for f slightly above 2
- * and for r < 1 (at r = 1, f = 4 the two tie at exactly ±63.75). Returns what maxPixelError(90, r, f) does:
- * the signed extreme of larger magnitude (the positive one on a tie) and its (φ, θ), θ ≤ 90°.
+ * Table 3 at [L,E] = 90° in closed form on the meridian, Y⁺ = 255(t − t^{f/2}) with t = p^{2r}, maximal at
+ * t* = (2/f)^{1/(f/2 − 1)} (NOTES.md); the coplanar minimum numerically. Returns what maxPixelError(90, r, f)
+ * does: the signed extreme of larger magnitude (the positive one on a tie) and its (φ, θ), θ ≤ 90°.
  */
 export function maxPixelError90(r: number, f = 4): MaxError {
   exponent('r', r);

@@ -1,23 +1,8 @@
 /**
- * Issue 6, "Finite eyes and lights" (the paper's remark after eq. 12: "the error increases as the eye is
- * brought closer to the unit sphere… farther than about 5 units … roughly corresponds to the eye at
- * infinity"; "similar complications occur when the light is not directional").
- *
- * The scene: the unit sphere at the origin, the eye at [0, 0, d] (or at infinity along +z), and the light
- * either directional along [−sin a, 0, cos a] (a = [L,E], the paper's frame) or a point light at
- * d_L·[−sin a, 0, cos a]. The surface point with normal N is P = N, and
- *   E = normalize(eye − P), L = normalize(light − P)   (the constant directions at infinity),
- * so [L,E] is the angle seen from the sphere's centre, not at P. Y = 255((R·E)^r − (N·H)^{fr}) as in
- * Figure 5, R·E = 2(N·E)(N·L) − L·E and N·H = (N·L + N·E)/|L + E|, clamped at 0, no N·L cut-off unless
- * asked. The configuration is symmetric under y → −y, so Y is even in N_y = cos θ.
- *
- * Visibility: normals with E·N < 0 lie behind the silhouette seen from the eye and are set to 0. For an
- * eye at distance d that is N_z < 1/d. The silhouette itself (E·N = 0) keeps its value as a limit: with
- * the eye at infinity that is the grid's border N_z = 0, which errorSurface evaluates too, so at
- * d = Infinity (and a directional light) the surface is errorSurface's exactly.
- *
- * Degenerate cases: where L = −E (the point lies on the segment from the eye to a point light) H is
- * undefined and N·H is taken as 0. With both at infinity, [L,E] = 180° uses H's limit [−1, 0, 0].
+ * Figure 5's error for an eye and a light at finite distances from the unit sphere (the paper's remark after
+ * eq. 12: "the error increases as the eye is brought closer"): the surface, its largest value by a 2-D
+ * search, the sweep over distance, and the highlight point. The scene, visibility and degenerate cases are
+ * set out in src/math/NOTES.md ("Finite eyes and lights").
  */
 import { cosDeg, DEG, sinDeg } from './angles.ts';
 import { lobeWidth } from './hemisphere.ts';
@@ -149,7 +134,7 @@ function yAt(s: Scene, phiDeg: number, thetaDeg: number): number {
 }
 
 /**
- * Issue 6: Figure 5's Y for an eye and light at finite distances, on errorSurface's grid and layout
+ * Figure 5's Y for an eye and light at finite distances, on errorSurface's grid and layout
  * (z[j·nPhi + i] at (phiDeg[i], thetaDeg[j]), φ, θ evenly over [0°, 180°], the normals facing +z).
  * Samples the eye cannot see (E·N < 0, i.e. N_z < 1/d) are 0; see the module comment for the silhouette.
  * At eyeDist = lightDist = Infinity it equals errorSurface. Rows θ and 180° − θ are computed once (Y is
@@ -219,7 +204,7 @@ function refine(s: Scene, sign: number, phi0: number, theta0: number, h0: number
 const STARTS = 4;
 
 /**
- * Issue 6: the extreme of Y with the largest magnitude (signed) over the normals the eye can see, and its
+ * The extreme of Y with the largest magnitude (signed) over the normals the eye can see, and its
  * (φ, θ) with θ ≤ 90° (Y is even in cos θ). A 2-D search: a coarse grid over φ ∈ [0°, 180°],
  * θ ∈ [0°, 90°] a quarter of the highlight's width apart (at most 2°), then compass-search refinement from
  * the best few local extremes of each sign. With both at infinity this is maxPixelError (the 1-D
@@ -309,7 +294,7 @@ export interface DistanceSweep {
 }
 
 /**
- * Issue 6's plot "largest error against d": maxPixelErrorFinite at `count` distances log-spaced from dMin
+ * The plot "largest error against d": maxPixelErrorFinite at `count` distances log-spaced from dMin
  * (default 1.5) to dMax (default 50), for the eye, a point light, or both at d; and the value at infinity.
  * Throws a RangeError for bad options (dMin must be above 1, dMax ≥ dMin, count in [2, 1024]).
  */
@@ -370,7 +355,7 @@ function anglesAt(s: Scene, psi: number): [number, number] {
 }
 
 /**
- * Issue 6: the highlight point of a finite scene — the normal N = H(P) in the plane of L and E (θ = 90°),
+ * The highlight point of a finite scene — the normal N = H(P) in the plane of L and E (θ = 90°),
  * where R·E = N·H = 1 — and the local [L,E] there, which explains the finite-distance error: the largest
  * error stays close to Table 3's value at the local angle (tested), and to first order in 1/d an eye at
  * distance d sees the local angle [L,E] + sin([L,E]/2)/d radians. Solved by bisection on ψ (N's angle from

@@ -1,15 +1,8 @@
 /**
- * Quadrature over the hemisphere of normals of the paper's frame (Figure 4): N(φ, θ) with φ, θ ∈ [0°, 180°],
- * i.e. every normal with N_z ≥ 0, N = [−sin θ cos φ, cos θ, sin θ sin φ] and dΩ = sin θ dθ dφ. Integrating
- * in θ (not u = cos θ, where dΩ = du dφ but N has a √(1−u²) endpoint singularity) keeps every integrand
- * smooth on the rectangle [0, π]², so Gauss–Legendre keeps its accuracy up to the poles.
- *
- * The integrands of issue 6 (Y², lobe differences) are concentrated in a narrow region around the highlight
- * N = H, at φ_H = 90° − [L,E]/2 and θ = 90°, whose width is about 1/√n for an exponent n. The rule is a
- * tensor product of composite Gauss–Legendre rules graded geometrically about that centre: panel
- * breakpoints at c ± s·2^k (k = 0, 1, …) clipped to the interval, so the panels near the highlight are as
- * narrow as the lobe and each farther panel doubles, resolving narrow and wide (R.E's meridian tail) lobes
- * alike with a few hundred nodes per axis. Nodes and weights are computed once per rule.
+ * Quadrature over the hemisphere of normals of the paper's frame (Figure 4), N(φ, θ) with φ, θ ∈ [0°, 180°]
+ * and dΩ = sin θ dθ dφ: composite Gauss–Legendre rules graded geometrically about the highlight on the
+ * lobe's width 1/√n. Why θ rather than cos θ, and how the grading is chosen: src/math/NOTES.md
+ * ("Quadrature").
  */
 import { DEG } from './angles.ts';
 import { finite, inRange, integerInRange } from './validate.ts';
@@ -127,7 +120,7 @@ export interface HemisphereRule {
  * smallest panel `scale` radians in both φ and θ, and `order` Gauss points per panel. A φ breakpoint is put
  * at φc + 90°: for φc = φ_H, N·H = sin θ cos(φ − φ_H) vanishes there, where (N·H)^n is clamped.
  * With `evenInY` the rule covers θ ∈ [0°, 90°] only, with doubled weights: exact for integrands even in
- * N_y = cos θ, as every integrand of issue 6 is (L, E and the eye and light positions lie in the xz-plane,
+ * N_y = cos θ, as every integrand here is (L, E and the eye and light positions lie in the xz-plane,
  * so the mirror y → −y maps the configuration onto itself), at half the cost.
  */
 export function hemisphereRule(

@@ -1,20 +1,8 @@
 /**
- * The largest pixel error over all normals (section "Characterizing the Maximum Error", Table 3).
- *
- * Reduction to one dimension. In the paper's frame write N = p·H + q·K + y·ŷ, with H = [−sin β, 0, cos β],
- * K = [cos β, 0, sin β] (β = [L,E]/2) and p = N·H. Then N·L = p cos β − q sin β, N·E = p cos β + q sin β
- * and, by eq. 7, R·E = 2p² − 1 + 2 sin²β · y². For a fixed p, Y therefore grows with y²:
- *  - its largest value has q = 0: N on the great circle through H and the y-axis, φ = 90° − [L,E]/2, where
- *    Y⁺(p) = 255((2cos²β·p² − cos 2β)^r − p^{fr}). Normals with p < 0 give at most Y⁺(0), since N_z ≥ 0
- *    forces q ≥ |p| cos β / sin β.
- *  - its smallest value has y = 0: N coplanar with L and E (θ = 90°), where
- *    Y⁻(p) = 255((2p² − 1)^r − p^{fr}), the negated eq. 6, whatever [L,E] is.
- * Table 3's entry is whichever extreme has the larger magnitude. With the N·L cut-off, Y counts only where
- * N·L > 0: on the meridian N·L = p cos β, so p > 0; in the plane, with N·E ≥ 0 (φ in range), the normal at
- * ν = acos p on L's side of H is drawn for ν ≤ 90° − β (p ≥ sin β), the one away from L for ν < 90° − β.
- * Both are found by a scan in
- * w = p^m (m = the larger exponent, which spreads the highlight's narrow peak evenly over w) refined by
- * golden-section search. A test checks the reduction against a brute-force search over (φ, θ).
+ * The largest pixel error over all normals (section "Characterizing the Maximum Error", Table 3). With
+ * N = p·H + q·K + y·ŷ, Y grows with y² at fixed p = N·H, so its maximum lies on the meridian through H and
+ * its minimum in the plane of L and E: two 1-D searches in the angle from H, exact for any exponent.
+ * The derivation, and the cut-off's boundary supremum, are in src/math/NOTES.md ("The largest error").
  */
 import { cosDeg, DEG } from './angles.ts';
 import { argmaxAngle } from './minimise.ts';

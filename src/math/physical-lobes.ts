@@ -1,33 +1,8 @@
 /**
- * Issue 6, "Against a physical reference": the paper quotes Hall (1989) that N·H follows Torrance–Sparrow
- * much more closely than R·E. Here are the physically based pieces, the energy-normalised lobes that
- * modern engines draw, and a measurement of Hall's observation.
- *
- * Microfacet reference (Cook & Torrance 1982, after Torrance & Sparrow 1967; notation of Walter et al.
- * 2007, "Microfacet Models for Refraction through Rough Surfaces"):
- *   f(L, E) = D(N·H) F(E·H) G(L, E) / (4 (N·L)(N·E)),
- *   D = Beckmann, exp((c² − 1)/(α²c²)) / (π α² c⁴), c = N·H, normalised so that ∫ D (N·H) dω_H = 1;
- *   G = Cook–Torrance's min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)); F = Schlick's f0 + (1 − f0)(1 − E·H)⁵.
- * Blinn exponent ↔ roughness: n = 2/α² − 2 (Walter et al. 2007, eq. 34 side note), which matches the peak
- * D(1) = 1/(πα²) of Beckmann with the peak (n + 2)/(2π) of the normalised Blinn–Phong distribution.
- *
- * Normalisations, each verified by quadrature in tests/unit/beyond-math/reference.test.ts:
- *  - normalizedPhong, (r + 2)/(2π)·max(R·E, 0)^r: the "modified Phong" BRDF (Lewis 1994; Lafortune and
- *    Willems 1994). Its albedo ∫ f (N·L) dω_L is exactly 1 for E = N and below 1 for oblique E (the lobe
- *    is tilted, cut by the horizon, and weighted by N·L < 1). (r + 1)/(2π) would instead normalise the
- *    lobe without the cosine, ∫ max(R·E, 0)^r dω = 2π/(r + 1).
- *  - normalizedBlinnPhong 'ndf', (n + 2)/(2π)·(N·H)^n: Blinn–Phong as a microfacet distribution D; exact,
- *    ∫ D (N·H) dω_H = 1 for every n.
- *  - 'brdf', (n + 2)(n + 4)/(8π(2^{−n/2} + n))·(N·H)^n: Blinn–Phong as a BRDF with N·L in the integral;
- *    albedo exactly 1 for E = N (Giesen 2009, "Derivation of Phong and Blinn-Phong BRDF normalization
- *    factors": for E = N, θ_H = θ_L/2 and ∫ cos^n(θ/2) cos θ dω = 8π(2^{−n/2} + n)/((n + 2)(n + 4))).
- *  - 'brdf-approx', (n + 8)/(8π)·(N·H)^n: the well-known approximation of 'brdf' (Akenine-Möller, Haines and
- *    Hoffman, "Real-Time Rendering", 3rd ed., §7.6). It is exact at n = 0 and slightly too large for n > 0:
- *    the albedo for E = N is (n + 8)(n + 2^{−n/2})/((n + 2)(n + 4)), at most about 1.075 (near n = 10) and
- *    1 + O(1/n) for large n.
- *  - threeJsBlinnPhong: three.js's MeshPhongMaterial specular (BRDF_BlinnPhong, r187): F·(1/4)·D with D the
- *    'ndf' form and F Epic's exp2 variant of Schlick; its albedo for E = N, F = 1, is (n + 2^{−n/2})/(n + 4),
- *    below 1 (the implicit G = (N·L)(N·E) darkens it).
+ * The physically based pieces the paper's Hall (1989) quote leads to: Beckmann's D, Schlick's F,
+ * Cook–Torrance's G and BRDF, the energy-normalised Phong and Blinn–Phong lobes of modern engines, and a
+ * measurement of how closely each of R.E and N.H follows the microfacet lobe. Sources and the
+ * normalisation integrals: src/math/NOTES.md ("Physically based lobes").
  */
 import { cosDeg, sinDeg } from './angles.ts';
 import { hemisphereRule, lobeWidth, negligibleBelow, type HemisphereRule } from './hemisphere.ts';
@@ -257,7 +232,7 @@ function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: 
 }
 
 /**
- * Issue 6 / Hall 1989 as quoted by the paper: the SHAPES of the R.E lobe (R·E)^r and the N.H lobe
+ * Hall 1989 as quoted by the paper: the SHAPES of the R.E lobe (R·E)^r and the N.H lobe
  * (N·H)^{fr} against a Beckmann lobe of matching exponent n = f·r (α = √(2/(n + 2))) over the hemisphere
  * of normals of the paper's frame (eye and light at infinity), each normalised to 1 at N = H, weighted by
  * solid angle (graded Gauss–Legendre, hemisphere.ts). The reference is D(N·H)/D(1) ('beckmann'), or the

@@ -1,53 +1,29 @@
 /**
- * Issue 6, "The best factor": the f of eq. 4 that makes (N·H)^{fr} closest to (R·E)^r over all normals of
- * the paper's frame, for two measures of Figure 5's error Y = 255((R·E)^r − (N·H)^{fr}) (no N·L cut-off):
- *
- *  - 'max': the largest |Y| (Table 3's quantity, `maxPixelError`). By maxima.ts's reduction it is
- *    max(u(f), v(f)) with u = max Y⁺ on the meridian φ = 90° − [L,E]/2 and v = −min Y⁻ in the coplanar
- *    plane. For 0 < p < 1, p^{fr} falls as f grows, so Y⁺(p) and Y⁻(p) both rise with f: u is
- *    non-decreasing and v non-increasing in f. Their maximum is therefore unimodal (quasi-convex) in f and
- *    least where they cross, which a bisection on the sign of maxPixelError's signed extreme finds
- *    (positive ⇔ u ≥ v ⇔ f at or past the crossing) without any unimodality assumption of its own.
- *    u ≥ Y⁺(0) = 255·max(−cos[L,E], 0)^r (the grazing normal N = ŷ) whatever f is, and u equals it while
- *    f·r ≤ 2 and the main bump is lower, so for [L,E] near 180° the crossing can fall on that flat stretch
- *    and every f from the crossing to its end is optimal. f is always the smallest minimiser (the
- *    crossing); fHigh is the largest f whose error is within 1e-7 (relative) of it — above f·r = 2 u rises
- *    again, but only by a fraction of a pixel at first, so fHigh there is approximate.
- *  - 'rms': the root mean square of Y over the hemisphere of normals weighted by solid angle,
- *    √(∫ Y² dΩ / 2π), by the graded Gauss–Legendre rule of hemisphere.ts; minimised over f by a scan and a
- *    golden-section refinement in log f.
- *
- * f is searched in F_RANGE = [1/16, 16]: wide enough for every [L,E] < 180° and r ≥ 1 we measured, where
- * the max-optimal f runs from about 4 at [L,E] = 0° down through 2 at 120° to below 1 past 150°.
- * A result at a bound means the optimum is at or beyond it.
- *
- * The large-r limit of the 'max' optimum is f* = 4 cos([L,E]/2) (`bestFactorLimit`). With p = cos ν and
- * x = rν², as r → ∞ the meridian branch becomes Y⁺/255 = e^{−2cos²β·x} − e^{−fx/2} = t − t^k
- * (t = e^{−2cos²β·x}, k = f/(4cos²β)) and the coplanar one −Y⁻/255 = e^{−fx/2} − e^{−2x} = s^m − s
- * (s = e^{−2x}, m = f/4). Their maxima are u = k^{−k/(k−1)}(k − 1) and v = m^{m/(1−m)}(1 − m), and
- * u(k) = v(m) exactly when k = 1/m, i.e. f² = 16cos²β: f* = 4cos β, leaving the error 255·v(cos β).
- * At [L,E] = 120° (cos β = 1/2) the balance at f = 2 is exact for every r: with x = p², u and v become
- * ((1+x)/2)^r − x^r and x^r − (2x−1)^r, which x ↦ (1+x)/2 maps onto each other. Measured, the finite-r
- * optimum is 4cos β + c/r with c ≈ 1.33 at 0° and 0.42 at 90°.
- *
- * Also `maxPixelError90`: Table 3's [L,E] = 90° column in closed form (see its comment).
+ * The f of eq. 4 that makes (N·H)^{fr} closest to (R·E)^r over all normals, for the largest |Y| ('max',
+ * Table 3's measure: the crossing of the meridian and coplanar extremes, found by bisection) or the
+ * solid-angle RMS of Y ('rms'); the r → ∞ limit f = 4cos([L,E]/2); Table 3's 90° column in closed form.
+ * Derivations in src/math/NOTES.md ("The best factor").
  */
-import { acosDeg, DEG } from './angles.ts';
-import {
-  hemisphereRule,
-  integrateHemisphere,
-  lobeWidth,
-  negligibleBelow,
-  type HemisphereRule,
-} from './hemisphere.ts';
-import { yCoplanar } from './errors.ts';
-import { maxPixelError, type MaxError } from './maxima.ts';
-import { argmaxP, bisectWhere, minimise1D } from './minimise.ts';
-import { clampedPow } from './models.ts';
-import { exponent, inRange } from './validate.ts';
+import { cosDeg } from './angles.ts';
+import { yCoplanar } from './pixel-error.ts';
+import { maxPixelError, nuFromS, type MaxError } from './maxima.ts';
+import { argmaxAngle, bisectWhere, minimise1D } from './minimise.ts';
+import { rmsNodes, rmsOnNodes } from './rms-quadrature.ts';
+import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
-/** The range of f searched by `bestFactor`: [1/16, 16]. */
+/** The range of f searched by `bestFactor` up to [L,E] = 172°: [1/16, 16] (past it, see factorRange). */
 export const F_RANGE: readonly [number, number] = [1 / 16, 16];
+
+/**
+ * The f searched at [L,E]: F_RANGE, its lower end lowered to cos([L,E]/2)/4 — a quarter of the large-r
+ * optimum 4cos([L,E]/2), which finite r only raises — once that falls below 1/16 (past ≈ 172°).
+ * [L,E] = 180° keeps F_RANGE: every f leaves the error 255 there.
+ */
+export function factorRange(leDeg: number): [number, number] {
+  inRange('le', leDeg, 0, 180);
+  const quarter = cosDeg(leDeg / 2) / 4;
+  return [leDeg < 180 ? Math.min(F_RANGE[0], quarter) : F_RANGE[0], F_RANGE[1]];
+}
 
 /** The best f, the error it leaves, and the interval of f attaining that error (fLow = f; fHigh = f unless flat). */
 export interface BestFactor {
@@ -57,44 +33,17 @@ export interface BestFactor {
   fHigh: number;
 }
 
-/** The hemisphere rule for Y at [L,E] = leDeg, graded about H on the narrower lobe's scale for f ≤ fMax. */
-function ruleFor(leDeg: number, r: number, fMax: number): HemisphereRule {
-  return hemisphereRule(90 - leDeg / 2, lobeWidth(fMax * r, r), 16, true);
-}
-
-/** √(∫ Y² dΩ / 2π) with a given rule (inputs already checked). Y is even in N_y: the half rule serves. */
-function rmsWithRule(rule: HemisphereRule, leDeg: number, r: number, f: number): number {
-  const a = leDeg * DEG;
-  const lx = -Math.sin(a),
-    lz = Math.cos(a),
-    hx = -Math.sin(a / 2),
-    hz = Math.cos(a / 2),
-    n = f * r;
-  const reCut = negligibleBelow(r),
-    nhCut = negligibleBelow(n);
-  const sq = integrateHemisphere(rule, (nx, _ny, nz) => {
-    // R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1]; N·H with H = [−sin(a/2), 0, cos(a/2)].
-    const re = 2 * nz * (nx * lx + nz * lz) - lz,
-      nh = nx * hx + nz * hz;
-    if (re <= reCut && nh <= nhCut) return 0;
-    const y = 255 * (clampedPow(re, r) - clampedPow(nh, n));
-    return y * y;
-  });
-  return Math.sqrt(Math.max(0, sq) / (2 * Math.PI));
-}
-
 /**
- * Issue 6: the RMS of Figure 5's Y over the hemisphere of normals, √(∫ Y² dΩ / 2π), dΩ = sin θ dθ dφ,
- * no N·L cut-off. [L,E] = 180° uses H's limit [−1, 0, 0]. Relative accuracy about 1e-9 when r and f·r are
- * at least 2 (tested against a brute-force grid); (R·E)^r is clamped along a curve that is no panel edge,
- * so for r < 2 the kink there costs accuracy: about 1e-5 at r = 1, 1e-2 at r = 1/2 (the paper calls
- * exponents below 5 not typical). Throws a RangeError for [L,E] outside [0°, 180°] or a bad r or f.
+ * The RMS of Figure 5's Y over the hemisphere of normals, √(∫ Y² dΩ / 2π), dΩ = sin θ dθ dφ,
+ * no N·L cut-off. [L,E] = 180° uses H's limit [−1, 0, 0]. Every panel edge lies on a kink of Y² (where
+ * R·E or N·H is clamped) and the panels follow the lobe's width, so the relative accuracy is 1e-6 or better
+ * for every r ≥ 1 (tested against the exact 1-D integral at [L,E] = 0° and adaptive quadrature elsewhere).
+ * Throws a RangeError for [L,E] outside [0°, 180°], a bad r or f, or r or f·r above 1e8.
  */
 export function rmsPixelError(leDeg: number, r: number, f = 4): number {
   inRange('le', leDeg, 0, 180);
-  exponent('r', r);
-  exponent('f', f);
-  return rmsWithRule(ruleFor(leDeg, r, f), leDeg, r, f);
+  const n = sampledExponents(r, f);
+  return rmsOnNodes(rmsNodes(leDeg, r, n), n);
 }
 
 /** |maxPixelError| as a function of f (inputs already checked). */
@@ -121,7 +70,7 @@ function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: num
 
 /** The 'max' metric: the crossing of u and v, and the plateau of minimisers that may follow it. */
 function bestForMax(leDeg: number, r: number): BestFactor {
-  const [lo, hi] = F_RANGE;
+  const [lo, hi] = factorRange(leDeg);
   const fc = crossing(leDeg, r, lo, hi);
   // Just below the crossing v dominates, just above u: take the better side.
   const below = Math.max(lo, fc * (1 - 1e-12));
@@ -130,18 +79,21 @@ function bestForMax(leDeg: number, r: number): BestFactor {
   return { f: fBest, error, fLow: fBest, fHigh: plateauEnd(leDeg, r, fBest, hi, error) };
 }
 
-/** The 'rms' metric: scan and golden section in log f over F_RANGE, on one rule fine enough for f = 16. */
+/** The 'rms' metric: scan and golden section in log f over factorRange, on one rule fine enough for f = 16. */
 function bestForRms(leDeg: number, r: number): BestFactor {
-  const rule = ruleFor(leDeg, r, F_RANGE[1]);
-  const g = (lf: number) => rmsWithRule(rule, leDeg, r, Math.exp(lf));
-  const lf = minimise1D(g, Math.log(F_RANGE[0]), Math.log(F_RANGE[1]), 16, 1e-6);
+  const nodes = rmsNodes(leDeg, r, F_RANGE[1] * r);
+  const g = (lf: number) => rmsOnNodes(nodes, Math.exp(lf) * r);
+  const [lo, hi] = factorRange(leDeg).map(Math.log) as [number, number];
+  // 16 scan points over F_RANGE's factor of 256, as many per octave over a wider range.
+  const lf = minimise1D(g, lo, hi, Math.ceil((16 * (hi - lo)) / Math.log(256)), 1e-6);
   const f = Math.exp(lf);
   return { f, error: g(lf), fLow: f, fHigh: f };
 }
 
 /**
- * Issue 6: the f in F_RANGE minimising the largest |Y| over all normals ('max', Table 3's measure) or the
- * solid-angle RMS of Y ('rms'), and that error; the smallest minimiser when several f tie. r = 0 makes
+ * The f in factorRange([L,E]) minimising the largest |Y| over all normals ('max', Table 3's measure) or the
+ * solid-angle RMS of Y ('rms'), and that error; the smallest minimiser in that range when several f tie
+ * (for small r near 180° a plateau of minimisers may reach below it). r = 0 makes
  * Y ≡ 0 for every f (f = 1/16, fHigh = 16, error 0); so does [L,E] = 180° for 'max', with error 255.
  * Throws a RangeError for [L,E] outside [0°, 180°], a bad r, or an unknown metric.
  */
@@ -151,6 +103,7 @@ export function bestFactor(leDeg: number, r: number, metric: 'max' | 'rms' = 'ma
   if (metric !== 'max' && metric !== 'rms') {
     throw new RangeError(`metric must be 'max' or 'rms', got ${String(metric)}`);
   }
+  if (metric === 'rms') sampledExponents(r, F_RANGE[1]);
   if (r === 0) return { f: F_RANGE[0], error: 0, fLow: F_RANGE[0], fHigh: F_RANGE[1] };
   return metric === 'max' ? bestForMax(leDeg, r) : bestForRms(leDeg, r);
 }
@@ -162,36 +115,32 @@ export function bestFactor(leDeg: number, r: number, metric: 'max' | 'rms' = 'ma
  */
 export function bestFactorLimit(leDeg: number): { f: number; error: number } {
   inRange('le', leDeg, 0, 180);
-  const m = Math.cos((leDeg * DEG) / 2);
+  const m = cosDeg(leDeg / 2);
   if (m >= 1) return { f: 4, error: 0 };
   if (m <= 0) return { f: 0, error: 255 };
   return { f: 4 * m, error: 255 * Math.pow(m, m / (1 - m)) * (1 - m) };
 }
 
 /**
- * Table 3 at [L,E] = 90° in closed form. There cos²β = 1/2 and cos[L,E] = 0, so on the meridian φ = 45°
- * Y⁺ = 255(p^{2r} − p^{fr}); with t = p^{2r}, Y⁺ = 255(t − t^{f/2}), for f > 2 maximal at
- * t* = (2/f)^{1/(f/2 − 1)} with value 255·t*·(1 − 2/f) — 255/4 at f = 4 (t* = 1/2) for every r. For f ≤ 2,
- * Y⁺ ≤ 0 on the meridian (t^{f/2} ≥ t), so the largest magnitude is the coplanar minimum Y⁻ = −eq. 6
- * (negated Table 2), which has no closed form and is found numerically; it also wins for f slightly above 2
- * and for r < 1 (at r = 1, f = 4 the two tie at exactly ±63.75). Returns what maxPixelError(90, r, f) does:
- * the signed extreme of larger magnitude (the positive one on a tie) and its (φ, θ), θ ≤ 90°.
+ * Table 3 at [L,E] = 90° in closed form on the meridian, Y⁺ = 255(t − t^{f/2}) with t = p^{2r}, maximal at
+ * t* = (2/f)^{1/(f/2 − 1)} (NOTES.md); the coplanar minimum numerically. Returns what maxPixelError(90, r, f)
+ * does: the signed extreme of larger magnitude (the positive one on a tie) and its (φ, θ), θ ≤ 90°.
  */
 export function maxPixelError90(r: number, f = 4): MaxError {
   exponent('r', r);
-  exponent('f', f);
+  const n = blinnExponentOf(r, f);
   if (r === 0) return { value: 0, phiDeg: 45, thetaDeg: 90 };
   let up = 0,
-    pUp = 0;
+    sUp = 0;
   if (f > 2) {
     const t = Math.pow(2 / f, 1 / (f / 2 - 1));
     up = 255 * t * (1 - 2 / f);
-    pUp = Math.pow(t, 1 / (2 * r));
+    // cos^{2r} ν = t: sin²(ν/2) = (1 − t^{1/(2r)})/2, kept exact for large r.
+    sUp = -Math.expm1(Math.log(t) / (2 * r)) / 2;
   }
-  const n = f * r;
-  const lower = (p: number) => yCoplanar(p, r, n);
-  const pLo = argmaxP((p) => -lower(p), Math.max(n, r, 1));
-  const lo = lower(pLo);
-  if (up >= -lo) return { value: up, phiDeg: 45, thetaDeg: acosDeg(Math.sqrt(1 - pUp * pUp)) };
-  return { value: lo, phiDeg: 45 + acosDeg(pLo), thetaDeg: 90 };
+  const lower = (p: number, s: number) => yCoplanar(p, s, r, n);
+  const at = argmaxAngle((p, s) => -lower(p, s), Math.max(n, r, 1));
+  const lo = lower(at.p, at.s);
+  if (up >= -lo) return { value: up, phiDeg: 45, thetaDeg: 90 - nuFromS(sUp) };
+  return { value: lo, phiDeg: 45 + nuFromS(at.s), thetaDeg: 90 };
 }

@@ -28,6 +28,33 @@ export function exponent(name: string, value: number): number {
   return inRange(name, value, 0, Number.MAX_VALUE);
 }
 
+/** Throws unless every component of `v` is a finite number; returns it. */
+export function finiteVector(name: string, v: ReadonlyVec3): ReadonlyVec3 {
+  if (!(Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]))) {
+    throw new RangeError(`${name} must be a finite vector, got [${v.join(', ')}]`);
+  }
+  return v;
+}
+
+/** Throws unless f and the N.H exponent f·r are finite and ≥ 0 (f·r can overflow to Infinity); returns f·r. */
+export function blinnExponentOf(r: number, f: number): number {
+  exponent('f', f);
+  return exponent('f·r', r * f);
+}
+
+/**
+ * The largest r and f·r the quadratures (and the finite-distance search) accept: their nodes are dot
+ * products, whose rounding (2ε) becomes a relative error of about 2ε·exponent in a power.
+ */
+export const MAX_SAMPLED_EXPONENT = 1e8;
+
+/** Checks r and f·r against MAX_SAMPLED_EXPONENT (a RangeError naming r or f·r); returns f·r. */
+export function sampledExponents(r: number, f: number): number {
+  inRange('r', r, 0, MAX_SAMPLED_EXPONENT);
+  exponent('f', f);
+  return inRange('f·r', r * f, 0, MAX_SAMPLED_EXPONENT);
+}
+
 /**
  * out = v/|v|, for vectors given unnormalised (the paper writes [-1,1,0] for its unit vector).
  * Throws a RangeError for a zero or non-finite vector, whose direction is undefined.

@@ -4,7 +4,7 @@
  * spheres are (orthographic from +z, or from [0, 0, d] with the sphere inscribed) and lit by the same
  * light: a DirectionalLight towards L, or a PointLight at the light's position without fall-off (decay
  * 0), of intensity E, the lab's exposure. three.js then writes E·(N·L)·BRDF_BlinnPhong, clamped to 1
- * (the renderer does no tone mapping or colour conversion): threeJsBlinnPhong in src/math/reference.ts.
+ * (the renderer does no tone mapping or colour conversion): threeJsBlinnPhong in src/math/physical-lobes.ts.
  * Its normals are interpolated over a 256 × 128 tessellation, so it differs from the exact sphere by a
  * few levels near the silhouette.
  */

@@ -28,7 +28,7 @@ export const MATH_GLSL = [
   blinnSpecular,
   pixelError,
   divergingColour,
-  // The physically based references of src/math/reference.ts.
+  // The physically based references of src/math/physical-lobes.ts.
   pi,
   normalizedPhong,
   blinnPhongNormalization,

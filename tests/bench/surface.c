@@ -1,5 +1,5 @@
 /* Baseline for `npm run bench`: Figure 5's error surface as a plain C loop, the same formula as
-   errorSurface in src/math/errors.ts (no symmetry), compiled with gcc -O3. Prints ms per surface. */
+   errorSurface in src/math/pixel-error.ts (no symmetry), compiled with gcc -O3. Prints ms per surface. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

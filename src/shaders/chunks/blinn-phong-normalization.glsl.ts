@@ -1,5 +1,5 @@
 /**
- * GLSL mirror of blinnPhongNormalization (src/math/reference.ts): the factor k of k·(N·H)^n, for the
+ * GLSL mirror of blinnPhongNormalization (src/math/physical-lobes.ts): the factor k of k·(N·H)^n, for the
  * microfacet distribution ('ndf'), the exact BRDF (Giesen 2009, 'brdf') or RTR3's (n + 8)/(8π)
  * ('brdf-approx'). GLSL has no strings: the kind is an int, BLINN_PHONG_KIND below.
  */

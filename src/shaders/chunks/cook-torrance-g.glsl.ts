@@ -1,4 +1,4 @@
-/** GLSL mirror of cookTorranceG (src/math/reference.ts): min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)). */
+/** GLSL mirror of cookTorranceG (src/math/physical-lobes.ts): min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)). */
 export default /* glsl */ `
 float cookTorranceG(float nh, float ne, float nl, float eh) {
   if (!(eh > 0.0)) return 0.0;

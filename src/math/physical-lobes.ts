@@ -1,54 +1,45 @@
 /**
- * Issue 6, "Against a physical reference": the paper quotes Hall (1989) that N·H follows Torrance–Sparrow
- * much more closely than R·E. Here are the physically based pieces, the energy-normalised lobes that
- * modern engines draw, and a measurement of Hall's observation.
- *
- * Microfacet reference (Cook & Torrance 1982, after Torrance & Sparrow 1967; notation of Walter et al.
- * 2007, "Microfacet Models for Refraction through Rough Surfaces"):
- *   f(L, E) = D(N·H) F(E·H) G(L, E) / (4 (N·L)(N·E)),
- *   D = Beckmann, exp((c² − 1)/(α²c²)) / (π α² c⁴), c = N·H, normalised so that ∫ D (N·H) dω_H = 1;
- *   G = Cook–Torrance's min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)); F = Schlick's f0 + (1 − f0)(1 − E·H)⁵.
- * Blinn exponent ↔ roughness: n = 2/α² − 2 (Walter et al. 2007, eq. 34 side note), which matches the peak
- * D(1) = 1/(πα²) of Beckmann with the peak (n + 2)/(2π) of the normalised Blinn–Phong distribution.
- *
- * Normalisations, each verified by quadrature in tests/math/reference.test.ts:
- *  - normalizedPhong, (r + 2)/(2π)·max(R·E, 0)^r: the "modified Phong" BRDF (Lewis 1994; Lafortune and
- *    Willems 1994). Its albedo ∫ f (N·L) dω_L is exactly 1 for E = N and below 1 for oblique E (the lobe
- *    is tilted, cut by the horizon, and weighted by N·L < 1). (r + 1)/(2π) would instead normalise the
- *    lobe without the cosine, ∫ max(R·E, 0)^r dω = 2π/(r + 1).
- *  - normalizedBlinnPhong 'ndf', (n + 2)/(2π)·(N·H)^n: Blinn–Phong as a microfacet distribution D; exact,
- *    ∫ D (N·H) dω_H = 1 for every n.
- *  - 'brdf', (n + 2)(n + 4)/(8π(2^{−n/2} + n))·(N·H)^n: Blinn–Phong as a BRDF with N·L in the integral;
- *    albedo exactly 1 for E = N (Giesen 2009, "Derivation of Phong and Blinn-Phong BRDF normalization
- *    factors": for E = N, θ_H = θ_L/2 and ∫ cos^n(θ/2) cos θ dω = 8π(2^{−n/2} + n)/((n + 2)(n + 4))).
- *  - 'brdf-approx', (n + 8)/(8π)·(N·H)^n: the well-known approximation of 'brdf' (Akenine-Möller, Haines and
- *    Hoffman, "Real-Time Rendering", 3rd ed., §7.6). It is exact at n = 0 and slightly too large for n > 0:
- *    the albedo for E = N is (n + 8)(n + 2^{−n/2})/((n + 2)(n + 4)), at most about 1.075 (near n = 10) and
- *    1 + O(1/n) for large n.
- *  - threeJsBlinnPhong: three.js's MeshPhongMaterial specular (BRDF_BlinnPhong, r187): F·(1/4)·D with D the
- *    'ndf' form and F Epic's exp2 variant of Schlick; its albedo for E = N, F = 1, is (n + 2^{−n/2})/(n + 4),
- *    below 1 (the implicit G = (N·L)(N·E) darkens it).
+ * The physically based pieces the paper's Hall (1989) quote leads to: Beckmann's D, Schlick's F,
+ * Cook–Torrance's G and BRDF, the energy-normalised Phong and Blinn–Phong lobes of modern engines, and a
+ * measurement of how closely each of R.E and N.H follows the microfacet lobe. Sources and the
+ * normalisation integrals: src/math/NOTES.md ("Physically based lobes").
  */
-import { DEG } from './angles.ts';
+import { cosDeg, sinDeg } from './angles.ts';
 import { hemisphereRule, lobeWidth, negligibleBelow, type HemisphereRule } from './hemisphere.ts';
 import { clampedPow } from './models.ts';
 import { dot, type ReadonlyVec3 } from './vec3.ts';
-import { exponent, finite, inRange } from './validate.ts';
+import {
+  exponent,
+  finite,
+  finiteVector,
+  inRange,
+  MAX_SAMPLED_EXPONENT,
+  sampledExponents,
+} from './validate.ts';
 import { ehDot, nhDot } from './vectors.ts';
 
-/** Throws unless α is a finite roughness above 0; returns it. */
+/** The smallest roughness accepted: α² = 1e−300 is still a normal double, and D's peak 1/(πα²) finite. */
+const MIN_ALPHA = 1e-150;
+
+/** Throws unless α is a finite roughness of at least MIN_ALPHA (so α² cannot underflow); returns it. */
 function roughness(alpha: number): number {
-  if (!(finite('alpha', alpha) > 0)) throw new RangeError(`alpha must be above 0, got ${alpha}`);
+  if (!(finite('alpha', alpha) >= MIN_ALPHA)) {
+    throw new RangeError(`alpha must be at least ${MIN_ALPHA} (α² must not underflow), got ${alpha}`);
+  }
   return alpha;
 }
 
-/** Beckmann's distribution D(c) = exp((c² − 1)/(α²c²))/(π α² c⁴) for c = N·H > 0, and 0 for c ≤ 0. */
+/**
+ * Beckmann's distribution D(c) = exp((c² − 1)/(α²c²))/(π α² c⁴) for c = N·H > 0, and 0 for c ≤ 0.
+ * Throws a RangeError naming alpha below 1e−150, where α² underflows (and D would be 0/0).
+ */
 export function beckmannD(nh: number, alpha: number): number {
   finite('nh', nh);
   roughness(alpha);
   if (nh <= 0) return 0;
+  const c = Math.min(1, nh);
   // The 1/c⁴ is taken inside the exponential, so a c⁴ that underflows cannot give 0/0 (as the GLSL mirror).
-  const c2 = Math.max(nh * nh, 1e-300),
+  const c2 = Math.max(c * c, 1e-300),
     a2 = alpha * alpha;
   return Math.exp((c2 - 1) / (a2 * c2) - 2 * Math.log(c2)) / (Math.PI * a2);
 }
@@ -71,9 +62,15 @@ export function schlickFresnel(f0: number, cos: number): number {
   return f0 + (1 - f0) * m * m * m * m * m;
 }
 
-/** Cook & Torrance 1982's geometric attenuation min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)). */
+/**
+ * Cook & Torrance 1982's geometric attenuation min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)), 0 where
+ * E·H ≤ 0. Throws a RangeError naming a non-finite argument.
+ */
 export function cookTorranceG(nh: number, ne: number, nl: number, eh: number): number {
-  if (!(eh > 0)) return 0;
+  finite('nh', nh);
+  finite('ne', ne);
+  finite('nl', nl);
+  if (!(finite('eh', eh) > 0)) return 0;
   return Math.max(0, Math.min(1, (2 * nh * ne) / eh, (2 * nh * nl) / eh));
 }
 
@@ -81,7 +78,7 @@ export function cookTorranceG(nh: number, ne: number, nl: number, eh: number): n
  * Cook–Torrance's specular BRDF D F G / (4 (N·L)(N·E)) with Beckmann D (unit vectors L, N, E), F = 1
  * unless f0 is given (Schlick), G as cookTorranceG unless `geometry` is false. 0 where N·L ≤ 0 or
  * N·E ≤ 0 (outside the BRDF's domain, which includes L = −E, where N·L = −N·E). Throws a RangeError for a
- * bad α or f0.
+ * bad α or f0, or a vector with a non-finite component (naming L, N or E).
  */
 export function cookTorrance(
   L: ReadonlyVec3,
@@ -91,6 +88,9 @@ export function cookTorrance(
   f0?: number,
   geometry = true,
 ): number {
+  finiteVector('L', L);
+  finiteVector('N', N);
+  finiteVector('E', E);
   roughness(alpha);
   if (f0 !== undefined) inRange('f0', f0, 0, 1);
   const nl = dot(N, L),
@@ -106,7 +106,7 @@ export function cookTorrance(
 /** Lewis 1994's energy-conserving ("modified") Phong BRDF (r + 2)/(2π)·max(R·E, 0)^r. */
 export function normalizedPhong(re: number, r: number): number {
   finite('re', re);
-  return ((exponent('r', r) + 2) / (2 * Math.PI)) * clampedPow(re, r);
+  return ((exponent('r', r) + 2) / (2 * Math.PI)) * clampedPow(Math.min(1, re), r);
 }
 
 /** Which normalisation of Blinn–Phong: microfacet D, exact BRDF (Giesen 2009), or (n + 8)/(8π) (RTR3). */
@@ -124,7 +124,7 @@ export function blinnPhongNormalization(n: number, kind: BlinnPhongNormalization
 /** Normalised Blinn–Phong k·max(N·H, 0)^n with k from blinnPhongNormalization(n, kind). */
 export function normalizedBlinnPhong(nh: number, n: number, kind: BlinnPhongNormalization = 'ndf'): number {
   finite('nh', nh);
-  return blinnPhongNormalization(n, kind) * clampedPow(nh, n);
+  return blinnPhongNormalization(n, kind) * clampedPow(Math.min(1, nh), n);
 }
 
 /**
@@ -188,13 +188,12 @@ interface Sums {
 
 /** Accumulates the three lobes over the rule (paper's frame, eye and light at infinity). */
 function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: number): Sums {
-  const a = o.leDeg * DEG,
-    n = o.f * o.r;
-  const lx = -Math.sin(a),
-    lz = Math.cos(a),
-    hx = -Math.sin(a / 2),
-    hz = Math.cos(a / 2),
-    eh = Math.cos(a / 2);
+  const n = o.f * o.r;
+  const lx = 0 - sinDeg(o.leDeg),
+    lz = cosDeg(o.leDeg),
+    hx = 0 - sinDeg(o.leDeg / 2),
+    hz = cosDeg(o.leDeg / 2),
+    eh = hz;
   const ct = o.reference === 'cookTorrance';
   const peak = beckmannD(1, alpha);
   // Below both cuts every lobe is under 1e-30 (Beckmann falls faster than c^n: ≈ c^{n−2} near 1 and
@@ -209,8 +208,8 @@ function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: 
       const nx = -st * (cosPhi[i] as number),
         nz = st * (sinPhi[i] as number);
       const nl = nx * lx + nz * lz,
-        re = 2 * nz * nl - lz,
-        nh = nx * hx + nz * hz;
+        re = Math.min(1, 2 * nz * nl - lz),
+        nh = Math.min(1, nx * hx + nz * hz);
       if (re <= reCut && nh <= nhCut) continue;
       const off = o.cutoff && nl <= 0;
       const pRe = off ? 0 : clampedPow(re, o.r),
@@ -233,17 +232,18 @@ function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: 
 }
 
 /**
- * Issue 6 / Hall 1989 as quoted by the paper: the SHAPES of the R.E lobe (R·E)^r and the N.H lobe
+ * Hall 1989 as quoted by the paper: the SHAPES of the R.E lobe (R·E)^r and the N.H lobe
  * (N·H)^{fr} against a Beckmann lobe of matching exponent n = f·r (α = √(2/(n + 2))) over the hemisphere
  * of normals of the paper's frame (eye and light at infinity), each normalised to 1 at N = H, weighted by
  * solid angle (graded Gauss–Legendre, hemisphere.ts). The reference is D(N·H)/D(1) ('beckmann'), or the
  * Cook–Torrance radiance D·G/(4 N·E) over its value at N = H ('cookTorrance'; [L,E] < 180°, since N·E = 0 at
- * N = H there). Throws a RangeError for bad options or r = 0 (no lobe).
+ * N = H there). Throws a RangeError for bad options, r = 0 (no lobe), or [L,E] = 180° with the cut-off
+ * (no normal is lit: every lobe is 0).
  */
 export function compareToReference(options: ReferenceOptions): ReferenceComparison {
   const o: Required<ReferenceOptions> = {
     leDeg: inRange('le', options.leDeg, 0, 180),
-    r: exponent('r', options.r),
+    r: inRange('r', options.r, 0, MAX_SAMPLED_EXPONENT),
     f: exponent('f', options.f ?? 4),
     reference: options.reference ?? 'beckmann',
     cutoff: options.cutoff ?? false,
@@ -254,7 +254,11 @@ export function compareToReference(options: ReferenceOptions): ReferenceComparis
   if (o.reference === 'cookTorrance' && o.leDeg === 180) {
     throw new RangeError('le must be below 180 for the cookTorrance reference, got 180');
   }
-  const n = o.f * o.r;
+  // N·L = −N·E ≤ 0 for every normal at 180°: the cut-off zeroes all three lobes, and relL2 would be 0/0.
+  if (o.cutoff && o.leDeg === 180) {
+    throw new RangeError('le must be below 180 with the cut-off, which zeroes every lobe there, got 180');
+  }
+  const n = sampledExponents(o.r, o.f);
   if (!(n > 0)) throw new RangeError(`f·r must be above 0 for a lobe, got ${n}`);
   const alpha = alphaFromBlinnExponent(n);
   const rule = hemisphereRule(90 - o.leDeg / 2, lobeWidth(n, o.r), 16, true);

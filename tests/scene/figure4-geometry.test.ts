@@ -65,8 +65,9 @@ describe('normalAt and anglesAt', () => {
       // A normal seen through the front of the sphere is hidden from the pointer by the front normal there,
       // unless that one is off the hemisphere (z < 0).
       const front = normalAt(x, y);
-      if (depth < 0 && front[2] >= 0 && angle(front, N) > 1e-6) continue;
-      expect(angle(front, N)).toBeLessThan(1e-6);
+      // In degrees: acos near 1 resolves no better than acos(1 − ε) = 1.2e-6°, so 1e-5° is the float floor.
+      if (depth < 0 && front[2] >= 0 && angle(front, N) > 1e-5) continue;
+      expect(angle(front, N)).toBeLessThan(1e-5);
       const a = anglesAt(x, y);
       expect(a.thetaDeg).toBeCloseTo(theta, 6);
       if (theta > 1 && theta < 179) expect(a.phiDeg).toBeCloseTo(phi, 6);

@@ -6,14 +6,14 @@ export default defineConfig({
       {
         test: {
           name: 'unit',
-          include: ['tests/unit/**/*.test.ts', 'tests/scripts/**/*.test.ts'],
+          include: ['tests/unit/**/*.test.ts', 'tests/scripts/**/*.test.ts', 'tests/shaders/**/*.test.ts'],
           setupFiles: ['tests/unit/fast-check-seed.ts'],
         },
       },
       {
         test: {
           name: 'browser',
-          include: ['tests/browser/**/*.test.ts'],
+          include: ['tests/browser/**/*.test.ts', 'tests/figures/**/*.browser.test.ts'],
           globalSetup: ['tests/browser/global-setup.ts'],
           testTimeout: 120_000,
           hookTimeout: 120_000,

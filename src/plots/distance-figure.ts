@@ -17,7 +17,7 @@ import {
   type FiniteSurfaceParams,
   type SweepCurve,
 } from './distance-data.ts';
-import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout } from './figure5-traces.ts';
+import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout, Z_RANGE } from './figure5-traces.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
 import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
@@ -146,7 +146,7 @@ function surfaceFigure(
         y: sf.y,
         z: sf.z,
         colorscale: COLORSCALE,
-        zmid: 0,
+        ...Z_RANGE,
         colorbar: COLORBAR,
         hovertemplate: 'φ = %{x:.0f}°, θ = %{y:.0f}°<br>Y = %{z:.3f} pixel levels<extra></extra>',
       },

@@ -5,6 +5,7 @@
  */
 import type { Layout, Trace } from 'plotly.js/lib/core';
 import type { MaxError } from '../math/index.ts';
+import { DIVERGING_RANGE, plotlyColorscale } from '../shaders/colormap.ts';
 import type { PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
 import type { SurfaceParams } from './surface-data.ts';
@@ -23,14 +24,15 @@ export interface Figure5Data {
   marker: { phiDeg: number; thetaDeg: number; y: number } | null;
 }
 
-/** Blue where N.H is brighter (Y < 0), red where R.E is brighter (Y > 0), white at Y = 0 (also the finite-eye figure's). */
-export const COLORSCALE = [
-  [0, '#2166ac'],
-  [0.25, '#67a9cf'],
-  [0.5, '#f7f7f7'],
-  [0.75, '#ef8a62'],
-  [1, '#b2182b'],
-];
+/**
+ * The spheres' colour map (shaders/colormap.ts) over Y = −255..255 (also the finite-eye figure's): blue where
+ * N.H is brighter, red where R.E is, white at 0, so a hovered normal has one colour on the spheres and here.
+ */
+export const COLORSCALE = plotlyColorscale();
+/** The colour scale's fixed range (the same Y, the same colour, whatever the surface's extremes). */
+export const COLOR_RANGE = { cmin: DIVERGING_RANGE.min, cmax: DIVERGING_RANGE.max };
+/** The same range for heatmaps. */
+export const Z_RANGE = { zmin: DIVERGING_RANGE.min, zmax: DIVERGING_RANGE.max };
 
 const HOVER =
   'φ = %{x:.0f}°, θ = %{y:.0f}°<br>' +
@@ -100,7 +102,7 @@ export function surfaceTraces(d: Figure5Data, narrow = false): Trace[] {
       customdata: d.customdataT,
       hovertemplate: HOVER,
       colorscale: COLORSCALE,
-      cmid: 0,
+      ...COLOR_RANGE,
       colorbar: narrow ? COLORBAR_NARROW : COLORBAR,
       contours: {
         x: { show: true, start: 0, end: 180, size: 10, color: 'rgba(0,0,0,0.25)', highlight: false },
@@ -194,7 +196,7 @@ export function heatmapTraces(d: Figure5Data): Trace[] {
       customdata: d.customdata,
       hovertemplate: HOVER,
       colorscale: COLORSCALE,
-      zmid: 0,
+      ...Z_RANGE,
       colorbar: COLORBAR,
     },
     {

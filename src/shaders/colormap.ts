@@ -2,7 +2,8 @@
  * The signed-error colour map: ColorBrewer's RdBu (11 classes, safe for colour-blind readers), blue for
  * N.H brighter than R.E, red for R.E brighter, near-white for no error. Pixel levels −255..255 are placed
  * on it by a signed square root, so that the few-level errors the paper tabulates stay visible; the
- * legend's ticks are placed the same way. The GLSL chunk diverging-colour.glsl.ts mirrors this file.
+ * legend's ticks are placed the same way. The one colour map: the GLSL chunk diverging-colour.glsl.ts, the
+ * CPU drawings and Plotly's colour scale (plotlyColorscale) are all built from this file.
  */
 
 /** RdBu from −255 to +255, as sRGB bytes (written to the canvas as they are: no colour conversion). */
@@ -34,4 +35,21 @@ export function divergingColour(e: number): [number, number, number] {
     b = DIVERGING[i + 1] as readonly [number, number, number];
   const t = x - i;
   return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
+}
+
+/** The range of signed errors the map spans, in pixel levels: Plotly's cmin/cmax (zmin/zmax) for it. */
+export const DIVERGING_RANGE = { min: -255, max: 255 } as const;
+
+/**
+ * The map as a Plotly colour scale over DIVERGING_RANGE: stops at errors ±255·(k/n)², dense near 0 where
+ * the square root is steep, so that Plotly's linear interpolation between stops stays within 3 of 255 per
+ * channel of divergingColour.
+ */
+export function plotlyColorscale(n = 32): [number, string][] {
+  const errors = [...Array.from({ length: n }, (_, k) => -255 * ((n - k) / n) ** 2), 0];
+  for (let k = 1; k <= n; k++) errors.push(255 * (k / n) ** 2);
+  return errors.map((e) => {
+    const [r, g, b] = divergingColour(e).map(Math.round) as [number, number, number];
+    return [(e - DIVERGING_RANGE.min) / (DIVERGING_RANGE.max - DIVERGING_RANGE.min), `rgb(${r},${g},${b})`];
+  });
 }

@@ -31,7 +31,7 @@ const colors = { text: 'rgb(0, 0, 0)', grid: '#ccc' };
 describe('surfaceTraces', () => {
   it('draws the surface from the arrays, with the hover of φ, θ, N, ρ, ν and Y', () => {
     const [surface] = surfaceTraces(data);
-    expect(surface).toMatchObject({ type: 'surface', x: data.x, y: data.y, z: data.z, cmid: 0 });
+    expect(surface).toMatchObject({ type: 'surface', x: data.x, y: data.y, z: data.z, cmin: -255, cmax: 255 });
     // Plotly's surface reads customdata as [i][j] for (x[i], y[j]): the transposed rows.
     expect(surface?.customdata).toBe(data.customdataT);
     const hover = String(surface?.hovertemplate);
@@ -97,7 +97,7 @@ describe('layouts', () => {
 
   it('draws the same z as a heatmap with contours in 2-D', () => {
     const [heat, contour, extreme] = heatmapTraces(data);
-    expect(heat).toMatchObject({ type: 'heatmap', x: data.x, y: data.y, z: data.z, zmid: 0 });
+    expect(heat).toMatchObject({ type: 'heatmap', x: data.x, y: data.y, z: data.z, zmin: -255, zmax: 255 });
     expect(heat?.customdata).toBe(data.customdata);
     expect(contour).toMatchObject({ type: 'contour', z: data.z, visible: true });
     const { start, size, end } = (contour?.contours ?? {}) as Record<string, number>;

@@ -1,0 +1,125 @@
+/**
+ * Every registry row, held to what it says: the figure mounts in embed.html (ready, no console error),
+ * follows exactly the parameters its row lists (each listed one changes the drawing or its visible text;
+ * all the others together change nothing, pixels and text alternative), and the article's embedding
+ * guide shows the row's title, frame and parameters.
+ */
+import type { Page } from 'playwright-core';
+import { describe, expect, inject, it } from 'vitest';
+import { FIGURE_NAMES, figureRow } from '../../src/figures/registry.ts';
+import { PARAMS, urlKey, type ParamName } from '../../src/state/params.ts';
+import { collectErrors, openFigure, useBrowser } from '../browser/browser.ts';
+
+const browser = useBrowser();
+
+/** A value other than the default for each parameter a figure may follow. */
+const CHANGED: Partial<Record<ParamName, string>> = {
+  le: '45',
+  r: '20',
+  f: '2',
+  cutoff: '1',
+  eye: 'near',
+  eyeDist: '3',
+  az: '60',
+  light: 'point',
+  lightDist: '3',
+  model: 'nh',
+  lobe: 'normalized',
+  size: '200',
+  view: 'heatmap',
+};
+/**
+ * Settings under which every other one matters: an eye distance needs a near eye, a light distance a point
+ * light, f a model that uses N.H, and the cut-off an [L,E] at which normals facing away from the light err.
+ */
+const CONTEXT: Partial<Record<ParamName, string>> = {
+  eye: 'near',
+  light: 'point',
+  model: 'error',
+  le: '150',
+};
+/** The parameters any figure may follow: all but fig and theme, which every figure takes. */
+const FOLLOWABLE = (Object.keys(PARAMS) as ParamName[]).filter((n) => n !== 'fig' && n !== 'theme');
+
+it('gives every followable parameter a changed value', () => {
+  expect(FOLLOWABLE.filter((n) => CHANGED[n] === undefined)).toEqual([]);
+});
+
+/** The query for figure `fig` with `settings` (by parameter name, written with their URL keys). */
+function query(fig: string, settings: Partial<Record<ParamName, string>>): string {
+  const q = new URLSearchParams({ fig });
+  for (const [name, v] of Object.entries(settings)) q.set(urlKey(name as ParamName), v);
+  return q.toString();
+}
+
+/** What a figure shows for a query: its pixels, its visible text and its text alternative. */
+async function shown(page: Page, q: string): Promise<{ png: string; text: string; label: string }> {
+  await openFigure(page, inject('baseUrl'), q);
+  // Plotly's WebGL scenes and the paced redraws land after a frame or two.
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.waitForTimeout(300);
+  const root = page.locator('#figure');
+  return {
+    png: (await root.screenshot()).toString('base64'),
+    text: (await root.innerText()).replace(/\s+/g, ' '),
+    label: (await root.locator('[role="figure"]').first().getAttribute('aria-label')) ?? '',
+  };
+}
+
+describe('the figure registry', () => {
+  it.each(FIGURE_NAMES)('fig=%s follows exactly the parameters its row lists', async (fig) => {
+    const row = figureRow(fig);
+    const page = await browser().context.newPage();
+    await page.setViewportSize(row.frame);
+    const errors = collectErrors(page);
+    try {
+      const plain = await shown(page, query(fig, {}));
+      expect(plain.label.startsWith(row.title)).toBe(true);
+      // Every parameter the row does not list, changed at once: nothing changes.
+      const others = Object.fromEntries(
+        FOLLOWABLE.filter((n) => !row.follows.includes(n)).map((n) => [n, CHANGED[n]]),
+      );
+      expect(await shown(page, query(fig, others))).toEqual(plain);
+      // Each parameter the row lists, changed alone (in a context where it matters): the drawing or its text changes.
+      for (const name of row.follows) {
+        const context = Object.fromEntries(Object.entries(CONTEXT).filter(([n]) => n !== name));
+        const before = await shown(page, query(fig, context));
+        const after = await shown(page, query(fig, { ...context, [name]: CHANGED[name] }));
+        const changed = after.png !== before.png || after.text !== before.text;
+        expect(changed, `fig=${fig}: changing ${name} changes nothing`).toBe(true);
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+
+  it("the article's embedding guide shows each row's title, frame and parameters", async () => {
+    const page = await browser().context.newPage();
+    const errors = collectErrors(page);
+    try {
+      await page.goto(new URL('index.html', inject('baseUrl')).href);
+      await page.waitForSelector('#embed-docs details');
+      const entries = await page.locator('#embed-docs details').evaluateAll((els) =>
+        els.map((el) => ({
+          summary: el.querySelector('summary')?.textContent ?? '',
+          snippet: el.querySelector('pre code')?.textContent ?? '',
+          params: [...el.querySelectorAll('tbody tr')].map((tr) => tr.querySelector('td')?.textContent ?? ''),
+        })),
+      );
+      expect(entries.map((e) => e.summary)).toEqual(
+        FIGURE_NAMES.map((f) => `fig=${f} — ${figureRow(f).title}`),
+      );
+      entries.forEach((e, k) => {
+        const fig = FIGURE_NAMES[k] as (typeof FIGURE_NAMES)[number];
+        const { frame, follows } = figureRow(fig);
+        expect(e.snippet).toContain(`embed.html?fig=${fig}"`);
+        expect(e.snippet).toContain(`width="${frame.width}" height="${frame.height}"`);
+        expect(e.params).toEqual([...follows.map(urlKey), 'theme']);
+      });
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});

@@ -73,18 +73,26 @@ describe('the figure registry', () => {
     await page.setViewportSize(row.frame);
     const errors = collectErrors(page);
     try {
-      const plain = await shown(page, query(fig, {}));
+      // One load per distinct query: the "before" of most parameters is the same context.
+      const seen = new Map<string, Awaited<ReturnType<typeof shown>>>();
+      const look = async (settings: Partial<Record<ParamName, string>>) => {
+        const q = query(fig, settings);
+        const got = seen.get(q) ?? (await shown(page, q));
+        seen.set(q, got);
+        return got;
+      };
+      const plain = await look({});
       expect(plain.label.startsWith(row.title)).toBe(true);
       // Every parameter the row does not list, changed at once: nothing changes.
       const others = Object.fromEntries(
         FOLLOWABLE.filter((n) => !row.follows.includes(n)).map((n) => [n, CHANGED[n]]),
       );
-      expect(await shown(page, query(fig, others))).toEqual(plain);
+      expect(await look(others)).toEqual(plain);
       // Each parameter the row lists, changed alone (in a context where it matters): the drawing or its text changes.
       for (const name of row.follows) {
         const context = Object.fromEntries(Object.entries(CONTEXT).filter(([n]) => n !== name));
-        const before = await shown(page, query(fig, context));
-        const after = await shown(page, query(fig, { ...context, [name]: CHANGED[name] }));
+        const before = await look(context);
+        const after = await look({ ...context, [name]: CHANGED[name] });
         const changed = after.png !== before.png || after.text !== before.text;
         expect(changed, `fig=${fig}: changing ${name} changes nothing`).toBe(true);
       }

@@ -31,7 +31,14 @@ const colors = { text: 'rgb(0, 0, 0)', grid: '#ccc' };
 describe('surfaceTraces', () => {
   it('draws the surface from the arrays, with the hover of φ, θ, N, ρ, ν and Y', () => {
     const [surface] = surfaceTraces(data);
-    expect(surface).toMatchObject({ type: 'surface', x: data.x, y: data.y, z: data.z, cmin: -255, cmax: 255 });
+    expect(surface).toMatchObject({
+      type: 'surface',
+      x: data.x,
+      y: data.y,
+      z: data.z,
+      cmin: -255,
+      cmax: 255,
+    });
     // Plotly's surface reads customdata as [i][j] for (x[i], y[j]): the transposed rows.
     expect(surface?.customdata).toBe(data.customdataT);
     const hover = String(surface?.hovertemplate);

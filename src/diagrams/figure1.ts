@@ -8,28 +8,25 @@ import type { FigureView, MountFigure } from '../figures/contract.ts';
 import { vec3 } from '../math/index.ts';
 import { PARAMS } from '../state/params.ts';
 import { fmt } from '../ui/format.ts';
+import { onNextFrame } from '../ui/frame.ts';
 import {
   arcMiddle,
   arcPath,
   coplanarVectors,
   describeCoplanar,
-  leFromPoint,
-  phiFromPoint,
   toDiagram,
   type CoplanarVectors,
 } from './figure1-geometry.ts';
+import { BIG_STEP, bindVectorsPointer, STEP, type Handle } from './figure1-pointer.ts';
 import './diagrams.css';
 
 const NS = 'http://www.w3.org/2000/svg';
 /** N's starting angle: 35° from E towards the light, so that ρ and ν are both visible. */
 const START_PHI = 55;
-const STEP = 1,
-  BIG_STEP = 10;
 /** The radii of the ρ and ν arcs (the vectors are 1 long). */
 const RHO_RADIUS = 0.36,
   NU_RADIUS = 0.6;
 
-type Handle = 'N' | 'L';
 let ids = 0;
 
 /** An SVG element with attributes (and text). */
@@ -133,8 +130,8 @@ function readoutRows(c: CoplanarVectors): [string, string][] {
   ];
 }
 
-/** fig=vectors: Figure 1. */
-export const mountVectors: MountFigure = (root, store): Promise<FigureView> => {
+/** Figure 1's elements: the diagram, the vector menu and the readout's value cells. */
+function layout(root: HTMLElement) {
   const id = `figure1-${++ids}`;
   const figure = document.createElement('figure');
   figure.className = 'figure1';
@@ -157,8 +154,6 @@ export const mountVectors: MountFigure = (root, store): Promise<FigureView> => {
       and (R·E)^r = (N·H)^(fr) needs f = log cos ρ / log cos(ρ/2) (eq. 5, Table 1): 4 at the highlight’s
       centre, more away from it, without bound as ρ nears 90°.</figcaption>`;
   root.append(figure);
-  const svg = figure.querySelector('svg') as SVGSVGElement;
-  const select = figure.querySelector('select') as HTMLSelectElement;
   const body = figure.querySelector('tbody') as HTMLTableSectionElement;
   const cells = readoutRows(coplanarVectors(90, START_PHI)).map(([label]) => {
     const tr = body.insertRow();
@@ -168,108 +163,56 @@ export const mountVectors: MountFigure = (root, store): Promise<FigureView> => {
     tr.append(th);
     return tr.insertCell();
   });
+  return {
+    figure,
+    svg: figure.querySelector('svg') as SVGSVGElement,
+    select: figure.querySelector('select') as HTMLSelectElement,
+    cells,
+  };
+}
 
+/** fig=vectors: Figure 1. */
+export const mountVectors: MountFigure = (root, store): Promise<FigureView> => {
+  const { figure, svg, select, cells } = layout(root);
   let phi = START_PHI,
-    selected: Handle = 'N',
-    frame = 0;
+    selected: Handle = 'N';
   const le = () => store.get().le;
   const render = () => {
-    frame = 0;
     const c = coplanarVectors(le(), phi);
     draw(svg, c, selected);
     readoutRows(c).forEach(([, text], k) => void ((cells[k] as HTMLElement).textContent = text));
-    const alt = describeCoplanar(c);
-    svg.setAttribute('aria-label', `Figure 1: ${alt}`);
+    svg.setAttribute('aria-label', `Figure 1: ${describeCoplanar(c)}`);
     figure.dataset.rho = String(c.rhoDeg);
     figure.dataset.nu = String(c.nuDeg);
     figure.dataset.phi = String(phi);
     select.value = selected;
   };
-  const schedule = () => {
-    frame ||= requestAnimationFrame(render);
-  };
-
+  const frame = onNextFrame(render);
   const { min, max, step } = PARAMS.le;
-  const setLe = (v: number) => store.set({ le: Math.min(max, Math.max(min, Math.round(v / step) * step)) });
-  const setPhi = (v: number) => {
-    phi = Math.min(180, Math.max(0, v));
-    schedule();
+  const choose = (name: Handle) => {
+    selected = name;
+    frame.request();
   };
-
-  /** The pointer in the diagram's coordinates. */
-  const pointer = (e: PointerEvent): [number, number] => {
-    const m = svg.getScreenCTM();
-    if (!m) return [0, 0];
-    const p = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
-    return [p.x, p.y];
-  };
-  const moveTo = (e: PointerEvent) => {
-    const [x, y] = pointer(e);
-    if (selected === 'N') {
-      const v = phiFromPoint(x, y);
-      if (v !== null) setPhi(v);
-    } else {
-      const v = leFromPoint(x, y);
-      if (v !== null) setLe(v);
-    }
-  };
-  let dragging = false;
-  svg.addEventListener('pointerdown', (e) => {
-    const name = (e.target as Element).closest('[data-vec]')?.getAttribute('data-vec');
-    if (name === 'N' || name === 'L') selected = name;
-    else {
-      // Elsewhere: the nearer of the two tips.
-      const [x, y] = pointer(e);
-      const c = coplanarVectors(le(), phi);
-      const d = (v: readonly number[]) => {
-        const [vx, vy] = toDiagram(v as [number, number, number]);
-        return Math.hypot(vx - x, vy - y);
-      };
-      selected = d(c.L) < d(c.N) ? 'L' : 'N';
-    }
-    dragging = true;
-    svg.setPointerCapture(e.pointerId);
-    svg.focus({ preventScroll: true });
-    e.preventDefault();
-    moveTo(e);
-    schedule();
+  bindVectorsPointer(svg, {
+    selected: () => selected,
+    select: choose,
+    phi: () => phi,
+    setPhi(v) {
+      phi = Math.min(180, Math.max(0, v));
+      frame.request();
+    },
+    le,
+    setLe: (v) => store.set({ le: Math.min(max, Math.max(min, Math.round(v / step) * step)) }),
+    vectors: () => coplanarVectors(le(), phi),
   });
-  svg.addEventListener('pointermove', (e) => {
-    if (dragging) moveTo(e);
-  });
-  const end = () => void (dragging = false);
-  svg.addEventListener('pointerup', end);
-  svg.addEventListener('pointercancel', end);
-  svg.addEventListener('keydown', (e) => {
-    const key = e.key.toUpperCase();
-    const by = e.shiftKey ? BIG_STEP : STEP;
-    if (key === 'N' || key === 'L') {
-      selected = key;
-      schedule();
-    } else if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
-      // Anticlockwise (←) lowers N's φ and raises [L,E]: both are measured from a direction on the left.
-      const turn = e.key === 'ArrowRight' ? by : -by;
-      if (selected === 'N') setPhi(phi + turn);
-      else setLe(le() - turn);
-    } else if (e.key === 'Home' || e.key === 'End') {
-      const atEnd = e.key === 'End';
-      if (selected === 'N') setPhi(atEnd ? 180 : 0);
-      else setLe(atEnd ? max : min);
-    } else return;
-    e.preventDefault();
-  });
-  select.addEventListener('change', () => {
-    selected = select.value as Handle;
-    schedule();
-  });
+  select.addEventListener('change', () => choose(select.value as Handle));
   render();
   return Promise.resolve({
     update(_s, changed) {
-      if (changed.has('le')) schedule();
+      if (changed.has('le')) frame.request();
     },
     dispose() {
-      cancelAnimationFrame(frame);
-      frame = 0;
+      frame.cancel();
       figure.remove();
     },
   });

@@ -52,6 +52,67 @@ function lineGeometry(points: readonly ReadonlyVec3[]): BufferGeometry {
   return new BufferGeometry().setFromPoints(points.map((p) => new Vector3(p[0], p[1], p[2])));
 }
 
+/** The translucent hemisphere N_z ≥ 0 and its light, added to `scene`. */
+function hemisphere(scene: Scene) {
+  // three.js's sphere is [−cos φ sin θ, cos θ, sin φ sin θ], the paper's N(φ, θ).
+  const geometry = new SphereGeometry(1, 48, 24, 0, Math.PI, 0, Math.PI);
+  const material = new MeshLambertMaterial({
+    transparent: true,
+    opacity: 0.4,
+    side: DoubleSide,
+    depthWrite: false,
+  });
+  const sun = new DirectionalLight(0xffffff, 1.2);
+  const ambient = new AmbientLight(0xffffff, 1.6);
+  scene.add(new Mesh(geometry, material), sun, sun.target, ambient);
+  return { geometry, material, sun };
+}
+
+/** The hemisphere's grid and rim, and the axes, added to `scene`. */
+function gridLines(scene: Scene) {
+  const grid = hemisphereGrid();
+  const materials = {
+    grid: new LineBasicMaterial({ transparent: true, opacity: 0.8 }),
+    rim: new LineBasicMaterial(),
+    axis: new LineBasicMaterial(),
+  };
+  const gridGeoms = grid.lines.map(lineGeometry);
+  const rimGeom = lineGeometry(grid.rim);
+  const axisGeoms = AXES.map((a) => lineGeometry([a.from, a.to]));
+  for (const g of gridGeoms) scene.add(new Line(g, materials.grid));
+  scene.add(new Line(rimGeom, materials.rim));
+  for (const g of axisGeoms) scene.add(new Line(g, materials.axis));
+  return { materials, geometries: [rimGeom, ...gridGeoms, ...axisGeoms] };
+}
+
+/** E, L and N as arrows added to `scene` (a unit shaft and head, turned and placed per vector). */
+function arrows(scene: Scene) {
+  const shaft = new CylinderGeometry(0.016, 0.016, 1, 12);
+  shaft.translate(0, 0.5, 0);
+  const head = new ConeGeometry(0.05, 0.13, 16);
+  head.translate(0, -0.065, 0);
+  const materials = { E: new MeshBasicMaterial(), L: new MeshBasicMaterial(), N: new MeshBasicMaterial() };
+  const meshes = (['E', 'L', 'N'] as const).map((name) => {
+    const s = new Mesh(shaft, materials[name]),
+      h = new Mesh(head, materials[name]);
+    scene.add(s, h);
+    return { name, s, h };
+  });
+  const up = new Vector3(0, 1, 0);
+  /** Points the arrows along the scene's vectors. */
+  const place = (f: Figure4Scene) => {
+    for (const a of meshes) {
+      const v = f[a.name];
+      const dir = new Vector3(v[0], v[1], v[2]).normalize();
+      a.s.quaternion.setFromUnitVectors(up, dir);
+      a.s.scale.set(1, 0.88, 1);
+      a.h.quaternion.setFromUnitVectors(up, dir);
+      a.h.position.copy(dir);
+    }
+  };
+  return { materials, geometries: [shaft, head], place };
+}
+
 /** Figure 4's three.js drawing on `canvas`, and `show` to redraw it for a scene and colours. */
 export function createFigure4Gl(
   canvas: HTMLCanvasElement,
@@ -62,58 +123,21 @@ export function createFigure4Gl(
   camera.up.set(...VIEW.up);
   camera.position.set(VIEW.toward[0] * 5, VIEW.toward[1] * 5, VIEW.toward[2] * 5);
   camera.lookAt(0, 0, 0);
-
-  // The hemisphere N_z ≥ 0: three.js's sphere is [−cos φ sin θ, cos θ, sin φ sin θ], the paper's N(φ, θ).
-  const sphere = new SphereGeometry(1, 48, 24, 0, Math.PI, 0, Math.PI);
-  const sphereMat = new MeshLambertMaterial({
-    transparent: true,
-    opacity: 0.4,
-    side: DoubleSide,
-    depthWrite: false,
-  });
-  const sun = new DirectionalLight(0xffffff, 1.2);
-  const ambient = new AmbientLight(0xffffff, 1.6);
-  scene.add(new Mesh(sphere, sphereMat), sun, sun.target, ambient);
-
-  const grid = hemisphereGrid();
-  const gridMat = new LineBasicMaterial({ transparent: true, opacity: 0.8 });
-  const rimMat = new LineBasicMaterial();
-  const axisMat = new LineBasicMaterial();
-  const gridGeoms = grid.lines.map(lineGeometry);
-  const rimGeom = lineGeometry(grid.rim);
-  const axisGeoms = AXES.map((a) => lineGeometry([a.from, a.to]));
-  for (const g of gridGeoms) scene.add(new Line(g, gridMat));
-  scene.add(new Line(rimGeom, rimMat));
-  for (const g of axisGeoms) scene.add(new Line(g, axisMat));
-
-  // E, L and N as arrows: a unit shaft and head, turned and placed per vector.
-  const shaft = new CylinderGeometry(0.016, 0.016, 1, 12);
-  shaft.translate(0, 0.5, 0);
-  const head = new ConeGeometry(0.05, 0.13, 16);
-  head.translate(0, -0.065, 0);
-  const arrowMats = { E: new MeshBasicMaterial(), L: new MeshBasicMaterial(), N: new MeshBasicMaterial() };
-  const arrows = (['E', 'L', 'N'] as const).map((name) => {
-    const s = new Mesh(shaft, arrowMats[name]),
-      h = new Mesh(head, arrowMats[name]);
-    scene.add(s, h);
-    return { name, s, h };
-  });
-  const up = new Vector3(0, 1, 0);
-  const place = (a: (typeof arrows)[number], v: ReadonlyVec3) => {
-    const dir = new Vector3(v[0], v[1], v[2]).normalize();
-    a.s.quaternion.setFromUnitVectors(up, dir);
-    a.s.scale.set(1, 0.88, 1);
-    a.h.quaternion.setFromUnitVectors(up, dir);
-    a.h.position.copy(dir);
-  };
+  const dome = hemisphere(scene),
+    lines = gridLines(scene),
+    vectors = arrows(scene);
 
   let size = 1;
   const view = createGlView(canvas, {
     name: 'normal',
     store,
     resources: {
-      geometries: [sphere, rimGeom, shaft, head, ...gridGeoms, ...axisGeoms],
-      materials: [sphereMat, gridMat, rimMat, axisMat, ...Object.values(arrowMats)] as Material[],
+      geometries: [dome.geometry, ...lines.geometries, ...vectors.geometries],
+      materials: [
+        dome.material,
+        ...Object.values(lines.materials),
+        ...Object.values(vectors.materials),
+      ] as Material[],
     },
     draw(renderer) {
       renderer.setViewport(0, 0, size, size);
@@ -130,14 +154,14 @@ export function createFigure4Gl(
     },
     show(s, c) {
       view.renderer.setClearColor(colour(c.bg), 1);
-      sphereMat.color = colour(c.panel);
-      gridMat.color = colour(c.rule);
-      rimMat.color = colour(c.muted);
-      axisMat.color = colour(c.muted);
-      for (const name of ['E', 'L', 'N'] as const) arrowMats[name].color = colour(c[name]);
+      dome.material.color = colour(c.panel);
+      lines.materials.grid.color = colour(c.rule);
+      lines.materials.rim.color = colour(c.muted);
+      lines.materials.axis.color = colour(c.muted);
+      for (const name of ['E', 'L', 'N'] as const) vectors.materials[name].color = colour(c[name]);
       const dir = lightDirection(s.leDeg, 0);
-      sun.position.set(dir[0], dir[1], dir[2]);
-      for (const a of arrows) place(a, s[a.name]);
+      dome.sun.position.set(dir[0], dir[1], dir[2]);
+      vectors.place(s);
       view.request();
     },
   };

@@ -8,29 +8,17 @@
 import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import { fmt } from '../ui/format.ts';
+import { onNextFrame } from '../ui/frame.ts';
 import { getHover, onHover, setHover, type HoverNormal } from '../ui/hover.ts';
-import { showMessage } from '../ui/message.ts';
-import { hasWebGL2, NO_WEBGL } from '../ui/webgl.ts';
-import {
-  anglesAt,
-  describeNormal,
-  figure4Scene,
-  sceneAngles,
-  stepAngle,
-  VIEW_HALF,
-} from './figure4-geometry.ts';
-import type { createFigure4Gl, Figure4Colours } from './figure4-gl.ts';
+import { describeNormal, figure4Scene, sceneAngles } from './figure4-geometry.ts';
+import type { Figure4Colours } from './figure4-gl.ts';
+import { attachFigure4Gl, figure4Layout } from './figure4-layout.ts';
+import { bindNormalPointer, type NormalAngles } from './figure4-pointer.ts';
 import { drawFigure4Svg } from './figure4-svg.ts';
 import '../diagrams/diagrams.css';
 
 /** Where N starts: off the plane of L and E, and across the line of sight, so that N and both arcs show. */
 const START = { phiDeg: 130, thetaDeg: 55 };
-const STEP = 1,
-  BIG_STEP = 10;
-
-const NOTE =
-  'This browser gives the page no WebGL 2, so this figure is drawn in SVG instead: the same view, ' +
-  'and N can still be dragged.';
 
 /** Where a normal from the hover channel came from, for the readout. */
 function fromText(h: HoverNormal): string {
@@ -65,65 +53,16 @@ function readColours(host: HTMLElement): Figure4Colours {
 
 /** fig=normal: Figure 4. */
 export const mountNormal: MountFigure = async (root, store): Promise<FigureView> => {
-  const figure = document.createElement('figure');
-  figure.className = 'figure4';
-  const v = VIEW_HALF;
-  figure.innerHTML = `
-    <div class="figure4-body">
-      <div class="figure4-stage">
-        <svg class="figure4-overlay" viewBox="${-v} ${-v} ${2 * v} ${2 * v}" tabindex="0" role="img"></svg>
-      </div>
-      <div class="figure4-side">
-        <table class="figure4-readout"><tbody></tbody></table>
-        <p class="figure4-from" aria-live="polite"></p>
-        <p class="figure4-help">Drag N over the hemisphere. With the keyboard: focus the figure, ← and →
-          change φ, ↑ and ↓ change θ (${STEP}°, ${BIG_STEP}° with Shift). Hovering Figure 5, a Table 3
-          location or a lab sphere moves N here; moving N here marks it on Figure 5 and the lab.</p>
-      </div>
-    </div>
-    <figcaption>Figure 4. The normal’s angles in the paper’s frame: E = [0, 0, 1] along +z, L = [−sin a, 0,
-      cos a] in the xz-plane on the −x side (a = [L,E]), and the normals facing the eye on the hemisphere
-      N_z ≥ 0, N(φ, θ) = [−sin θ cos φ, cos θ, sin θ sin φ]: φ is measured from −x (in the xz-plane, to N’s
-      foot), θ from +y, both from 0° to 180°.</figcaption>`;
-  root.append(figure);
-  const stage = figure.querySelector('.figure4-stage') as HTMLElement;
-  const svg = figure.querySelector('svg') as SVGSVGElement;
-  const body = figure.querySelector('tbody') as HTMLTableSectionElement;
-  const from = figure.querySelector('.figure4-from') as HTMLElement;
-  const labels = ['φ (from −x)', 'θ (from +y)', 'N', '[L,E]', 'L', 'ρ = [R,E]', 'ν = [N,H]'];
-  const cells = labels.map((text) => {
-    const tr = body.insertRow();
-    const th = document.createElement('th');
-    th.scope = 'row';
-    th.textContent = text;
-    tr.append(th);
-    return tr.insertCell();
-  });
-
-  let gl: ReturnType<typeof createFigure4Gl> | null = null;
-  if (hasWebGL2()) {
-    const canvas = document.createElement('canvas');
-    canvas.className = 'figure4-canvas';
-    stage.prepend(canvas);
-    try {
-      gl = (await import('./figure4-gl.ts')).createFigure4Gl(canvas, store);
-    } catch (err) {
-      if (!(err instanceof Error && err.message === NO_WEBGL)) throw err;
-      canvas.remove();
-    }
-  }
-  if (!gl) showMessage(figure, NOTE, 'figure-note');
-  figure.dataset.renderer = gl ? 'webgl' : 'svg';
-
-  let angles: { phiDeg: number; thetaDeg: number } = { ...START },
-    colours = readColours(figure),
-    frame = 0;
+  const layout = figure4Layout(root);
+  const { figure, stage, svg, from, cells } = layout;
+  const gl = await attachFigure4Gl(layout, store);
+  let angles: NormalAngles = { ...START },
+    colours = readColours(figure);
   const initial = getHover();
   if (initial && initial.source !== 'figure4')
     angles = { phiDeg: initial.phiDeg, thetaDeg: initial.thetaDeg };
 
   const render = () => {
-    frame = 0;
     const s = figure4Scene(store.get().le, angles.phiDeg, angles.thetaDeg);
     drawFigure4Svg(svg, s, gl === null);
     gl?.show(s, colours);
@@ -142,55 +81,25 @@ export const mountNormal: MountFigure = async (root, store): Promise<FigureView>
     figure.dataset.phi = String(s.phiDeg);
     figure.dataset.theta = String(s.thetaDeg);
   };
-  const schedule = () => {
-    frame ||= requestAnimationFrame(render);
-  };
+  const frame = onNextFrame(render);
 
-  /** Moves N here and tells the other views. */
-  const moveTo = (a: { phiDeg: number; thetaDeg: number }) => {
-    angles = a;
-    from.textContent = '';
-    setHover({ ...a, source: 'figure4' });
-    schedule();
-  };
+  // Moving N here tells the other views; a normal from them moves it here.
+  bindNormalPointer(svg, {
+    angles: () => angles,
+    moveTo(a) {
+      angles = a;
+      from.textContent = '';
+      setHover({ ...a, source: 'figure4' });
+      frame.request();
+    },
+  });
   const stopHover = onHover((h) => {
     if (!h || h.source === 'figure4') return;
     const ok = (x: number) => Number.isFinite(x) && x >= 0 && x <= 180;
     if (!ok(h.phiDeg) || !ok(h.thetaDeg)) return;
     angles = { phiDeg: h.phiDeg, thetaDeg: h.thetaDeg };
     from.textContent = fromText(h);
-    schedule();
-  });
-
-  const pointer = (e: PointerEvent): [number, number] => {
-    const m = svg.getScreenCTM();
-    if (!m) return [0, 0];
-    const p = new DOMPoint(e.clientX, e.clientY).matrixTransform(m.inverse());
-    return [p.x, -p.y];
-  };
-  let dragging = false;
-  svg.addEventListener('pointerdown', (e) => {
-    dragging = true;
-    svg.setPointerCapture(e.pointerId);
-    svg.focus({ preventScroll: true });
-    e.preventDefault();
-    moveTo(anglesAt(...pointer(e)));
-  });
-  svg.addEventListener('pointermove', (e) => {
-    if (dragging) moveTo(anglesAt(...pointer(e)));
-  });
-  const end = () => void (dragging = false);
-  svg.addEventListener('pointerup', end);
-  svg.addEventListener('pointercancel', end);
-  svg.addEventListener('keydown', (e) => {
-    const by = e.shiftKey ? BIG_STEP : STEP;
-    const { phiDeg, thetaDeg } = angles;
-    if (e.key === 'ArrowLeft') moveTo({ phiDeg: stepAngle(phiDeg, -by), thetaDeg });
-    else if (e.key === 'ArrowRight') moveTo({ phiDeg: stepAngle(phiDeg, by), thetaDeg });
-    else if (e.key === 'ArrowUp') moveTo({ phiDeg, thetaDeg: stepAngle(thetaDeg, -by) });
-    else if (e.key === 'ArrowDown') moveTo({ phiDeg, thetaDeg: stepAngle(thetaDeg, by) });
-    else return;
-    e.preventDefault();
+    frame.request();
   });
 
   const resizer = new ResizeObserver(() => {
@@ -207,12 +116,12 @@ export const mountNormal: MountFigure = async (root, store): Promise<FigureView>
     update(_s: Readonly<State>, changed) {
       if (disposed) return;
       if (changed.has('theme')) colours = readColours(figure);
-      if (changed.has('le') || changed.has('theme')) schedule();
+      if (changed.has('le') || changed.has('theme')) frame.request();
     },
     dispose() {
       if (disposed) return;
       disposed = true;
-      cancelAnimationFrame(frame);
+      frame.cancel();
       resizer.disconnect();
       stopHover();
       gl?.view.dispose();

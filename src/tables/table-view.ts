@@ -81,43 +81,28 @@ function noteText(t: Comparison): string {
   return `${base} The paper printed f = ${t.paperF} only: at f = ${t.f} its values and Δ are for comparison.`;
 }
 
-/** Mounts one live table into `root`; `compute` builds it from the state. */
-function mountTable(
-  root: HTMLElement,
-  store: Store,
-  compute: (f: number) => Comparison,
-  withControl: boolean,
-): FigureView {
+/** A button with a label. */
+function button(text: string): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.textContent = text;
+  return b;
+}
+
+/** A table figure's elements: the toolbar (copy, download, status), holder, note and CSV fallback. */
+function tableLayout(root: HTMLElement, store: Store, withControl: boolean) {
   const figure = document.createElement('figure');
   figure.className = 'table-figure';
   const toolbar = document.createElement('div');
   toolbar.className = 'table-toolbar';
-  const copy = document.createElement('button');
-  copy.type = 'button';
-  copy.textContent = 'Copy CSV';
-  const download = document.createElement('button');
-  download.type = 'button';
-  download.textContent = 'Download CSV';
+  const copy = button('Copy CSV');
+  const download = button('Download CSV');
   const status = document.createElement('span');
   status.className = 'table-status';
   status.setAttribute('role', 'status');
   toolbar.append(copy, download, status);
   const holder = document.createElement('div');
   holder.className = 'table-holder';
-  // It scrolls sideways on a narrow screen: a labelled region the keyboard can then reach and scroll.
-  const stopWatching = keyboardScrollable(holder);
-  // Table 3's locations: hovering a cell publishes its normal (with its column's [L,E]) to Figure 4.
-  holder.addEventListener('pointerover', (e) => {
-    const td = (e.target as Element).closest<HTMLElement>('td[data-phi]');
-    if (td)
-      setHover({
-        phiDeg: Number(td.dataset.phi),
-        thetaDeg: Number(td.dataset.theta),
-        source: 'table',
-        leDeg: Number(td.dataset.le),
-      });
-  });
-  holder.addEventListener('pointerleave', () => setHover(null));
   holder.setAttribute('role', 'region');
   holder.setAttribute('aria-label', 'The table (scrolls sideways when wider than the screen)');
   const note = document.createElement('p');
@@ -130,19 +115,32 @@ function mountTable(
   const controls = withControl ? createControls(['f'], store, 'Table 3 settings') : null;
   figure.append(...(controls ? [controls.element] : []), toolbar, holder, note, fallback);
   root.append(figure);
+  return { figure, copy, download, status, holder, note, fallback, controls };
+}
 
-  let current = compute(store.get().f);
-  const render = () => {
-    holder.replaceChildren(renderTable(current));
-    note.textContent = noteText(current);
-  };
-  render();
+/** Table 3's locations: hovering a cell publishes its normal (with its column's [L,E]) to Figure 4. */
+function bindCellHover(holder: HTMLElement): void {
+  holder.addEventListener('pointerover', (e) => {
+    const td = (e.target as Element).closest<HTMLElement>('td[data-phi]');
+    if (td)
+      setHover({
+        phiDeg: Number(td.dataset.phi),
+        thetaDeg: Number(td.dataset.theta),
+        source: 'table',
+        leDeg: Number(td.dataset.le),
+      });
+  });
+  holder.addEventListener('pointerleave', () => setHover(null));
+}
+
+/** Binds the toolbar's Copy CSV (with the text to select when copying is refused) and Download CSV. */
+function bindExport(parts: ReturnType<typeof tableLayout>, current: () => Comparison): void {
+  const { copy, download, status, fallback } = parts;
   copy.addEventListener('click', () => {
-    const csv = toCsv(current);
+    const t = current();
+    const csv = toCsv(t);
     void copyText(csv).then((ok) => {
-      status.textContent = ok
-        ? `Copied ${current.id} as CSV.`
-        : 'Copying was refused: select the text below.';
+      status.textContent = ok ? `Copied ${t.id} as CSV.` : 'Copying was refused: select the text below.';
       fallback.hidden = ok;
       if (!ok) {
         fallback.value = csv;
@@ -151,9 +149,31 @@ function mountTable(
     });
   });
   download.addEventListener('click', () => {
-    downloadText(toCsv(current), `${current.id}${current.f === undefined ? '' : `-f${current.f}`}.csv`);
-    status.textContent = `Downloaded ${current.id} as CSV.`;
+    const t = current();
+    downloadText(toCsv(t), `${t.id}${t.f === undefined ? '' : `-f${t.f}`}.csv`);
+    status.textContent = `Downloaded ${t.id} as CSV.`;
   });
+}
+
+/** Mounts one live table into `root`; `compute` builds it from the state. */
+function mountTable(
+  root: HTMLElement,
+  store: Store,
+  compute: (f: number) => Comparison,
+  withControl: boolean,
+): FigureView {
+  const parts = tableLayout(root, store, withControl);
+  const { figure, holder, note, controls } = parts;
+  // It scrolls sideways on a narrow screen: a labelled region the keyboard can then reach and scroll.
+  const stopWatching = keyboardScrollable(holder);
+  bindCellHover(holder);
+  let current = compute(store.get().f);
+  const render = () => {
+    holder.replaceChildren(renderTable(current));
+    note.textContent = noteText(current);
+  };
+  render();
+  bindExport(parts, () => current);
   return {
     update(s, changed) {
       if (!changed.has('f') || current.f === undefined) return;

@@ -6,7 +6,7 @@
  */
 import type { Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../figures/contract.ts';
-import { F_RANGE } from '../math/index.ts';
+import { factorRange } from '../math/index.ts';
 import type { State } from '../state/params.ts';
 import {
   bestFactorAt,
@@ -154,10 +154,9 @@ function referenceTraces(s: Readonly<State>, p: BestFactorPoint, colors: PlotCol
 /** The status line: the page's f* (and the f that tie with it, or the search's bound) and the two errors. */
 function statusText(s: Readonly<State>, p: BestFactorPoint): string {
   const ties = p.fHigh > p.f * (1 + 1e-6) ? ` (every f up to ${fmt(p.fHigh, 3)} ties)` : '';
+  const [lowest] = factorRange(s.le);
   const bound =
-    p.f <= F_RANGE[0]
-      ? ` (the search's lower bound ${fmt(F_RANGE[0], 4)}; the best f is at or below it)`
-      : '';
+    p.f <= lowest ? ` (the search's lower bound ${fmt(lowest, 4)}; the best f is at or below it)` : '';
   return (
     `For [L,E] = ${s.le}° and r = ${s.r}: f* = ${fmt(p.f, 3)}${ties || bound}, leaving ${fmt(p.error, 2)} ` +
     `levels where f = 4 leaves ${fmt(p.errorF4, 2)}.`

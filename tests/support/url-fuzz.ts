@@ -222,10 +222,21 @@ const anyPairs = fc
  * The figures by what a load costs in software WebGL (a 3-D plot costs ten tables): the fuzz is about the
  * URL, so the cheap ones are drawn most often and every one now and then.
  */
+const MEDIUM: readonly FigureName[] = [
+  'lab',
+  'grid',
+  'quadrics',
+  'normal',
+  'fcurve',
+  'table2curve',
+  'reference',
+];
+const HEAVY: readonly FigureName[] = ['surface', 'heatmap', 'bestf', 'distance'];
 export const FIGURE_COST: Record<'cheap' | 'medium' | 'heavy', readonly FigureName[]> = {
-  cheap: ['table1', 'table2', 'table3', 'identity', 'sphere'],
-  medium: ['lab', 'grid', 'quadrics', 'fcurve', 'table2curve', 'reference'],
-  heavy: ['surface', 'heatmap', 'bestf', 'distance'],
+  // Every other figure of the registry is cheap (the tables, the SVG diagrams, the exact sphere).
+  cheap: FIGURE_NAMES.filter((f) => !MEDIUM.includes(f) && !HEAVY.includes(f)),
+  medium: MEDIUM,
+  heavy: HEAVY,
 };
 
 /** A fig= for an embed: a figure, now and then garbage. */

@@ -2,6 +2,7 @@
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView } from '../figures/contract.ts';
 import { errorMessage } from '../ui/format.ts';
+import { figureShell, type FigureShell } from '../ui/figure-shell.ts';
 import { showMessage } from '../ui/message.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
 import { loadPlotly, plotConfig, purgePlot } from './plotly.ts';
@@ -15,33 +16,22 @@ import './beyond.css';
  */
 export const DRAG_PACING = { quietMs: 120, maxWaitMs: 600 };
 
-/** A figure's elements: the graph divs, a status line for slow work, and the caption. */
-export interface PlotShell {
-  figure: HTMLElement;
+/** A plot figure's elements: the graph divs, a status line for slow work, and the caption. */
+export interface PlotShell extends FigureShell {
   graphs: HTMLElement[];
-  status: HTMLElement;
-  caption: HTMLElement;
 }
 
 /**
- * Builds a <figure> with a graph div per class of `graphs`, a polite status line and a caption, appended to
- * `root`. The graphs take their size from CSS (plots.css, beyond.css), as every plot here does.
+ * Builds a figure shell with a graph div per class of `graphs`, appended to `root`. The graphs take their
+ * size from CSS (plots.css, beyond.css), as every plot here does.
  */
 export function plotShell(root: HTMLElement, className: string, graphs: readonly string[] = ['']): PlotShell {
-  const figure = document.createElement('figure');
-  figure.className = `plot-figure ${className}`;
   const gds = graphs.map((cls) => {
     const gd = document.createElement('div');
     gd.className = `plot-graph ${cls}`.trim();
     return gd;
   });
-  const status = document.createElement('p');
-  status.className = 'plot-readout';
-  status.setAttribute('aria-live', 'polite');
-  const caption = document.createElement('figcaption');
-  figure.append(...gds, status, caption);
-  root.append(figure);
-  return { figure, graphs: gds, status, caption };
+  return { ...figureShell(root, `plot-figure ${className}`, gds, 'plot-readout'), graphs: gds };
 }
 
 /** Draws `figure()` in the shell's one graph, and again (paced) on every update. */

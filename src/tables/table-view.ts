@@ -2,6 +2,7 @@
 import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { Store } from '../state/store.ts';
 import { createControls } from '../ui/controls.ts';
+import { figureShell } from '../ui/figure-shell.ts';
 import { fmt } from '../ui/format.ts';
 import { setHover } from '../ui/hover.ts';
 import { keyboardScrollable } from '../ui/scrollable.ts';
@@ -91,31 +92,25 @@ function button(text: string): HTMLButtonElement {
 
 /** A table figure's elements: the toolbar (copy, download, status), holder, note and CSV fallback. */
 function tableLayout(root: HTMLElement, store: Store, withControl: boolean) {
-  const figure = document.createElement('figure');
-  figure.className = 'table-figure';
   const toolbar = document.createElement('div');
   toolbar.className = 'table-toolbar';
   const copy = button('Copy CSV');
   const download = button('Download CSV');
-  const status = document.createElement('span');
-  status.className = 'table-status';
-  status.setAttribute('role', 'status');
-  toolbar.append(copy, download, status);
   const holder = document.createElement('div');
   holder.className = 'table-holder';
   holder.setAttribute('role', 'region');
   holder.setAttribute('aria-label', 'The table (scrolls sideways when wider than the screen)');
-  const note = document.createElement('p');
-  note.className = 'table-note';
   const fallback = document.createElement('textarea');
   fallback.className = 'table-fallback';
   fallback.readOnly = true;
   fallback.hidden = true;
   fallback.setAttribute('aria-label', 'The table as CSV, to select and copy');
   const controls = withControl ? createControls(['f'], store, 'Table 3 settings') : null;
-  figure.append(...(controls ? [controls.element] : []), toolbar, holder, note, fallback);
-  root.append(figure);
-  return { figure, copy, download, status, holder, note, fallback, controls };
+  const body = [...(controls ? [controls.element] : []), toolbar, holder, fallback];
+  const shell = figureShell(root, 'table-figure', body, 'table-status', 'table-note');
+  // The status line sits in the toolbar, beside the buttons whose outcome it reports.
+  toolbar.append(copy, download, shell.status);
+  return { ...shell, copy, download, holder, note: shell.caption, fallback, controls };
 }
 
 /** Table 3's locations: hovering a cell publishes its normal (with its column's [L,E]) to Figure 4. */

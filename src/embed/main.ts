@@ -8,12 +8,15 @@ import { createStore } from '../state/store.ts';
 import { markReady, showMessage } from '../ui/message.ts';
 import { mountFigure } from '../ui/mount.ts';
 import { keyboardScrollable } from '../ui/scrollable.ts';
+import { embedSearch, fitFigure } from './fit.ts';
+import { announce } from './messages.ts';
 import '../styles.css';
 import './embed.css';
 
 const root = document.getElementById('figure');
 if (root) {
-  const { state, notes } = parseParams(location.search);
+  const { search, autoSize } = embedSearch(location.search);
+  const { state, notes } = parseParams(search);
   document.documentElement.dataset.theme = state.theme;
   const body = document.createElement('div');
   body.className = 'figure-body';
@@ -21,10 +24,14 @@ if (root) {
   if (notes.length > 0) showMessage(root, `Note: ${notes.join('; ')}.`, 'figure-note');
   // A frame smaller than the figure needs scrolls the figure (embed.css): then the keyboard can scroll it.
   const stopWatching = keyboardScrollable(body);
-  void mountFigure(body, state.fig, createStore(state)).then((view) => {
+  const store = createStore(state);
+  const fit = fitFigure(root, body, store, autoSize);
+  void mountFigure(body, state.fig, store).then((view) => {
     markReady(root);
-    if (parent !== window) parent.postMessage({ type: 'renh:ready', fig: state.fig }, '*');
+    const failure = body.querySelector('.figure-message')?.textContent ?? null;
+    announce(store.get(), [...notes, ...fit.notes()], location.search, failure, autoSize);
     addEventListener('pagehide', () => {
+      fit.stop();
       stopWatching();
       view?.dispose();
     });

@@ -6,18 +6,17 @@
 import type { ParamName } from '../state/params.ts';
 import { hasWebGL2, NO_WEBGL } from '../ui/webgl.ts';
 import type { MountFigure } from './contract.ts';
+import { FRAMES, type FigureFrames } from './frames.ts';
 import { FIGURE_NAMES, type FigureName } from './names.ts';
 
 export { FIGURE_NAMES, isFigureName, type FigureName } from './names.ts';
 
 /** One figure (keyed by its `fig=` value and `data-figure` attribute): what it shows, what it follows, how big a frame it needs, its code. */
-export interface FigureRow {
+export interface FigureRow extends FigureFrames {
   /** What the figure shows, in a sentence (its text alternative and its guide entry start with it). */
   readonly title: string;
   /** The URL parameters it follows, besides fig and theme (which every figure takes). */
   readonly follows: readonly ParamName[];
-  /** A frame it fills without scrolling (CSS px); a smaller frame scrolls it (embed.css). */
-  readonly frame: { readonly width: number; readonly height: number };
   /** Its module's mount, imported on first use. */
   readonly load: () => Promise<MountFigure>;
 }
@@ -47,102 +46,102 @@ const orCpu = (gl: () => Promise<MountFigure>, cpu: CpuMount) => async (): Promi
 /** One row per figure. */
 export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
   lab: {
+    ...FRAMES.lab,
     title:
       'Sphere lab: unit spheres shaded with the R.E model, the N.H model and their signed difference, or (lab lobes) with energy-normalised lobes, three.js’s MeshPhongMaterial and Cook–Torrance',
     follows: ['le', 'az', 'r', 'f', 'cutoff', 'eye', 'eyeDist', 'light', 'lightDist', 'lobe'],
-    frame: { width: 640, height: 600 },
     load: orCpu(() => import('../scene/lab.ts').then((m) => m.mountLab), 'mountLabWithoutWebGL'),
   },
   sphere: {
+    ...FRAMES.sphere,
     title: 'A unit sphere seen from +z, shaded with one specular model at the paper’s pixel scale',
-    follows: ['model', 'le', 'r', 'f', 'cutoff', 'size'],
-    frame: { width: 300, height: 300 },
+    follows: ['model', 'le', 'r', 'f', 'cutoff', 'size', 'outline'],
     load: orCpu(() => import('../scene/sphere.ts').then((m) => m.mountSphere), 'mountSphereWithoutWebGL'),
   },
   grid: {
+    ...FRAMES.grid,
     title:
       'Figure 2: spheres for [L,E] = 0°, 45°, 90°, 135° and 160°, rows R.E then N.H with f = 1, 2, 4 and 6',
     follows: ['r'],
-    frame: { width: 640, height: 540 },
     load: orCpu(() => import('../scene/grid.ts').then((m) => m.mountGrid), 'mountGridWithoutWebGL'),
   },
   quadrics: {
+    ...FRAMES.quadrics,
     title: 'Figure 3: a bottle cap, a cylinder and a sphere, R.E with r = 4, 8, 16, 32 beside N.H with 4r',
     follows: ['f'],
-    frame: { width: 640, height: 260 },
     load: orCpu(
       () => import('../scene/quadrics.ts').then((m) => m.mountQuadrics),
       'mountQuadricsWithoutWebGL',
     ),
   },
   surface: {
+    ...FRAMES.surface,
     title: 'Figure 5: the signed pixel error Y = 255((R·E)^r − (N·H)^fr) over the normal angles φ and θ',
     follows: ['le', 'r', 'f', 'cutoff', 'view'],
-    frame: { width: 640, height: 480 },
     load: () => import('../plots/figure5.ts').then((m) => m.mountFigure5),
   },
   heatmap: {
+    ...FRAMES.heatmap,
     title: 'Figure 5 as a heat map: the signed pixel error over the normal angles φ and θ',
     follows: ['le', 'r', 'f', 'cutoff'],
-    frame: { width: 640, height: 480 },
     load: () => import('../plots/figure5.ts').then((m) => m.mountHeatmap),
   },
   table1: {
+    ...FRAMES.table1,
     title: 'Table 1: the required factor f against ρ for coplanar L, N, E (eq. 5)',
     follows: [],
-    frame: { width: 640, height: 840 },
     load: () => import('../tables/table-view.ts').then((m) => m.mountTable1),
   },
   table2: {
+    ...FRAMES.table2,
     title: 'Table 2: the coplanar pixel error of f = 4 against ρ and r (eq. 6)',
     follows: ['f'],
-    frame: { width: 640, height: 760 },
     load: () => import('../tables/table-view.ts').then((m) => m.mountTable2),
   },
   table3: {
+    ...FRAMES.table3,
     title: 'Table 3: the largest pixel error over all normals against r and [L,E]',
     follows: ['f'],
-    frame: { width: 640, height: 960 },
     load: () => import('../tables/table-view.ts').then((m) => m.mountTable3),
   },
   fcurve: {
+    ...FRAMES.fcurve,
     title: 'Table 1 as a curve: the required factor f against ρ (eq. 5), with the paper’s printed values',
     follows: ['f'],
-    frame: { width: 640, height: 400 },
     load: () => import('../plots/curves.ts').then((m) => m.mountFCurve),
   },
   table2curve: {
+    ...FRAMES.table2curve,
     title: 'Table 2 as curves: the coplanar pixel error against ρ for each r, with the paper’s values',
     follows: ['f'],
-    frame: { width: 640, height: 400 },
     load: () => import('../plots/curves.ts').then((m) => m.mountTable2Curve),
   },
   bestf: {
+    ...FRAMES.bestf,
     title:
       'The best factor f* against [L,E] for several r, beside f = 4 and the large-r limit 4cos([L,E]/2), and the errors they leave',
     follows: ['le', 'r'],
-    frame: { width: 640, height: 640 },
     load: () => import('../plots/best-factor-figure.ts').then((m) => m.mountBestF),
   },
   distance: {
+    ...FRAMES.distance,
     title:
       'The largest pixel error against the distance of the eye or of a point light, and the error surface with the eye at a finite distance',
     follows: ['le', 'r', 'f', 'cutoff', 'eyeDist', 'light', 'lightDist'],
-    frame: { width: 640, height: 800 },
     load: () => import('../plots/distance-figure.ts').then((m) => m.mountDistance),
   },
   reference: {
+    ...FRAMES.reference,
     title:
       'The R.E, N.H and Beckmann lobes along the meridian and the coplanar plane through H, and which of R.E and N.H is closer',
     follows: ['le', 'r', 'f'],
-    frame: { width: 640, height: 680 },
     load: () => import('../plots/reference-figure.ts').then((m) => m.mountReference),
   },
   identity: {
+    ...FRAMES.identity,
     title:
       'The identity explorer: three unit vectors L, E, N on a sphere and the terms of eqs. 10 and 11, which sum to zero',
     follows: [],
-    frame: { width: 640, height: 420 },
     load: () => import('../explorer/identity.ts').then((m) => m.mountIdentity),
   },
 };

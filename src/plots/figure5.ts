@@ -24,6 +24,8 @@ import {
 } from './figure5-traces.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
 import { hasWebGL } from '../ui/webgl.ts';
+// Plotly's WebGL scene draws on the next animation frame, after Plotly.react resolves (none comes off screen).
+import { nextFrame } from '../ui/next-frame.ts';
 import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import {
   computeSurface,
@@ -49,11 +51,6 @@ const NARROW_PX = 480;
  * when it pauses for 150 ms, or every 750 ms, and the spheres keep the frames in between.
  */
 const PACING = { quietMs: 150, maxWaitMs: 750 };
-
-/** The next animation frame: Plotly's WebGL scene draws there, after Plotly.react resolves. */
-function nextFrame(): Promise<void> {
-  return new Promise((resolve) => requestAnimationFrame(() => resolve()));
-}
 
 /** Figure 5's settings from the page state. */
 function surfaceParams(s: Readonly<State>): SurfaceParams {

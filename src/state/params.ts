@@ -75,6 +75,9 @@ export const PARAMS = {
     unit: 'px',
     integer: true,
   },
+  // An embed also takes size=auto (its default there): the largest sphere the frame holds (src/embed/fit.ts).
+  outline: { kind: 'boolean', label: 'sphere outline', default: false },
+  pad: { kind: 'number', label: 'padding', default: 4, min: 0, max: 64, step: 1, unit: 'px', integer: true },
   theme: { kind: 'choice', label: 'theme', default: 'auto', choices: ['auto', 'light', 'dark'] },
   view: { kind: 'choice', label: 'Figure 5 view', default: 'surface', choices: ['surface', 'heatmap'] },
   fig: { kind: 'choice', label: 'figure', default: 'sphere', choices: FIGURE_NAMES },

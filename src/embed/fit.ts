@@ -1,0 +1,135 @@
+/**
+ * Fitting an embedded figure to its frame, whatever its size (240×180 to 1600×1200 and beyond): the
+ * padding (pad=), the sphere's size=auto (the largest sphere the frame holds), the compact layout of the
+ * plots in small frames (fit.css) and Figure 5's fall-back to its heatmap in a frame too small for the
+ * 3-D surface. The figure modules stay as they are: this sets the state they follow and the frame's classes.
+ */
+import { figureRow } from '../figures/registry.ts';
+import type { State } from '../state/params.ts';
+import { PARAMS } from '../state/params.ts';
+import type { Store } from '../state/store.ts';
+import { showMessage } from '../ui/message.ts';
+import './fit.css';
+
+/** An embed's query with size=auto taken out (the parameter table's size is a number), and whether it asked for it. */
+export function embedSearch(search: string): { search: string; autoSize: boolean } {
+  const q = new URLSearchParams(search);
+  const size = q.getAll('size');
+  const autoSize = size.length === 0 || size[0] === 'auto';
+  if (size[0] === 'auto') {
+    const rest = size.slice(1);
+    q.delete('size');
+    for (const v of rest) q.append('size', v);
+  }
+  return { search: q.toString(), autoSize };
+}
+
+/** The sphere's side in a content box of w × h CSS px, leaving `below` px for the legend under it. */
+export function autoSphereSize(w: number, h: number, below = 0): number {
+  const { min, max } = PARAMS.size;
+  return Math.max(min, Math.min(max, Math.floor(Math.min(w, h - below))));
+}
+
+/** Whether a content box of w × h CSS px is too small for Figure 5's 3-D surface. */
+export function tooSmallForSurface(w: number, h: number): boolean {
+  const { width, height } = figureRow('surface').minFrame;
+  return w < width || h < height;
+}
+
+/** The scale (≤ 1) at which a layout of at least `min` fits a frame of w × h CSS px. */
+export function fitScale(w: number, h: number, min: { width: number; height: number }): number {
+  return Math.min(1, w / min.width, h / min.height);
+}
+
+/**
+ * Fits the figure of `store` to the frame: pads `root`, marks it for fit.css, and keeps the figure in step
+ * with the frame's size. A frame smaller than the figure's smallest legible layout (its registry row's
+ * minFrame) gets that layout scaled down to fit, labels and all, unless the figure scrolls instead (the
+ * tables); the sphere (size=auto) and Figure 5 (its heatmap in a small frame) change their state.
+ * Returns the notes it shows and the function that stops watching.
+ */
+export function fitFigure(
+  root: HTMLElement,
+  body: HTMLElement,
+  store: Store,
+  autoSize: boolean,
+): { notes: () => string[]; stop: () => void } {
+  const s0: Readonly<State> = store.get();
+  root.style.padding = `${s0.pad}px`;
+  root.classList.add('fit', `fit-${s0.fig}`);
+  root.classList.toggle('fit-outline', s0.outline);
+  const stage = document.createElement('div');
+  stage.className = 'fit-stage';
+  body.before(stage);
+  stage.append(body);
+  const askedView = s0.view;
+  let note: HTMLElement | null = null;
+  const fit = () => {
+    const w = stage.clientWidth,
+      h = stage.clientHeight;
+    if (w === 0 || h === 0) return;
+    const s = store.get();
+    root.classList.toggle('fit-small', w < 400 || h < 300);
+    let shown = s.fig;
+    if (s.fig === 'surface' && askedView === 'surface') {
+      const small = tooSmallForSurface(w, h);
+      if (small !== (s.view === 'heatmap')) store.set({ view: small ? 'heatmap' : 'surface' });
+      if (small) shown = 'heatmap';
+      if (small && !note) {
+        const { width, height } = figureRow('surface').minFrame;
+        note = showMessage(
+          root,
+          `Shown as a heatmap: the 3-D surface needs a ${width}×${height} px frame.`,
+          'figure-note',
+        );
+      } else if (!small && note) {
+        note.remove();
+        note = null;
+      }
+    }
+    const row = figureRow(shown);
+    const k0 = row.scrolls ? 1 : fitScale(w, h, row.minFrame);
+    // The layout at the base scale; a figure whose height follows its width (the canvases) may still be
+    // taller than that: then the whole content box is scaled to fit (the contained size).
+    body.style.width = k0 < 1 ? `${w / k0}px` : '';
+    body.style.height = k0 < 1 ? `${h / k0}px` : '';
+    let k = k0;
+    if (!row.scrolls) {
+      const contentH = body.scrollHeight;
+      const contentW = Math.max(body.clientWidth, body.scrollWidth);
+      k = Math.min(k0, h / Math.max(1, contentH), w / Math.max(1, contentW));
+      if (k < k0) {
+        body.style.width = `${contentW}px`;
+        body.style.height = `${h / k}px`;
+      }
+    }
+    body.style.transform = k < 1 ? `scale(${k})` : '';
+    root.dataset.scale = k.toFixed(3);
+    if (s.fig === 'sphere' && autoSize) {
+      const legend = body.querySelector<HTMLElement>('.error-legend:not([hidden])');
+      const below = legend ? legend.offsetHeight + 8 : 0;
+      const size = autoSphereSize(body.clientWidth, body.clientHeight, below);
+      if (size !== s.size) store.set({ size });
+    }
+  };
+  // Refitted after the frame or the figure changes size (the figure draws after the first fit), on a
+  // timer: no animation frame comes in an off-screen cross-origin frame.
+  let timer = 0;
+  const request = () => void (timer ||= window.setTimeout(() => ((timer = 0), fit())));
+  const watch = new ResizeObserver(request);
+  watch.observe(stage);
+  const children = new MutationObserver(() => {
+    for (const c of body.children) watch.observe(c);
+    request();
+  });
+  children.observe(body, { childList: true });
+  fit();
+  return {
+    notes: () => (note?.textContent ? [note.textContent] : []),
+    stop: () => {
+      clearTimeout(timer);
+      watch.disconnect();
+      children.disconnect();
+    },
+  };
+}

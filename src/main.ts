@@ -6,6 +6,7 @@
 import 'katex/dist/katex.min.css';
 import './styles.css';
 import { renderEmbedDocs } from './article/embed-docs.ts';
+import { renderElementDocs } from './article/embed-element-docs.ts';
 import { bindLiveNumbers } from './article/live.ts';
 import { bindScrubs } from './article/scrub.ts';
 import { figureRow, isFigureName } from './figures/registry.ts';
@@ -55,6 +56,8 @@ if (notes.length > 0) {
 bindScrubs(document, store);
 const docs = document.getElementById('embed-docs');
 if (docs) renderEmbedDocs(docs);
+const elementDocs = document.getElementById('embed-element-docs');
+if (elementDocs) renderElementDocs(elementDocs);
 bindLiveNumbers(document, store);
 store.subscribe((s) =>
   history.replaceState(null, '', `${location.pathname}${formatParams(s, PAGE_PARAMS)}${location.hash}`),

@@ -18,7 +18,7 @@ const KEYS = (Object.keys(PARAMS) as ParamName[]).map(urlKey);
 const MAX_VALUE = 64;
 
 /** The embed page beside this script. */
-const EMBED = new URL('embed.html', import.meta.url);
+const EMBED = new URL(/* @vite-ignore */ 'embed.html', import.meta.url);
 
 /** The frame's height attribute in CSS px, when it is a sane number. */
 function heightPx(raw: string | null): number | null {

@@ -11,6 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { errorSurface, table3, type SurfaceOptions } from '../../src/math/index.ts';
+import { benchEmbeds } from './embeds.ts';
 import { benchGrid } from './grid.ts';
 import { benchPackage } from './package.ts';
 import { benchSite } from './site.ts';
@@ -131,12 +132,13 @@ console.log('\nthe npm package (npm pack, installed into a fresh project):');
 verdict(await benchPackage(), 'the package within its size goals');
 
 // 5. In headless Chromium (skipped with --node-only): Figure 2's frame time beside MeshPhongMaterial,
-//    a control change to Figure 5 redrawn, and the article's load.
+//    a control change to Figure 5 redrawn, the article's load, and a docs page of <renh-figure> elements.
 if (!process.argv.includes('--node-only')) {
   const browserBenches = [
     ['Figure 2 grid, ours vs MeshPhongMaterial', benchGrid],
     ['control change to Figure 5 redrawn', benchSurfaceLatency],
     ['article load', benchSite],
+    ['every figure as <renh-figure> on a docs page', benchEmbeds],
   ] as const;
   for (const [what, bench] of browserBenches) {
     console.log(`\n${what} (headless Chromium, SwiftShader):`);

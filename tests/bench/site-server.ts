@@ -21,9 +21,16 @@ function newest(path: string): number {
 async function ensureBuilt(): Promise<void> {
   const built = Math.min(newest(join(ROOT, 'dist', 'index.html')), newest(join(ROOT, 'dist', 'embed.html')));
   const sources = Math.max(
-    ...['src', 'build', 'public', 'index.html', 'embed.html', 'vite.config.ts', 'package.json'].map((p) =>
-      newest(join(ROOT, p)),
-    ),
+    ...[
+      'src',
+      'build',
+      'vite-plugins',
+      'public',
+      'index.html',
+      'embed.html',
+      'vite.config.ts',
+      'package.json',
+    ].map((p) => newest(join(ROOT, p))),
   );
   if (built > sources) console.log('reusing dist/ (newer than its sources)');
   else await build({ root: ROOT, logLevel: 'warn' });

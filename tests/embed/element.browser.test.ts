@@ -6,9 +6,10 @@
 import { describe, expect, inject, it } from 'vitest';
 import { FRAMES } from '../../src/figures/frames.ts';
 import { collectErrors, useBrowser } from '../browser/browser.ts';
-import { serveDocsPage } from './docs-page.ts';
+import { useDocsServer } from './docs-page.ts';
 
 const browser = useBrowser();
+const docs = useDocsServer(() => inject('baseUrl'));
 
 /** Records each element's ready/error events (by element id) on the docs page, before its scripts run. */
 const RECORD = `(${(() => {
@@ -47,12 +48,11 @@ describe('<renh-figure>', () => {
     const errors = collectErrors(page);
     await page.addInitScript(RECORD);
     const script = new URL('renh-figure.js', base).href;
-    const url = await serveDocsPage(
-      page,
-      base,
-      `<script type="module" src="${script}"></script><main style="width:600px">` +
+    const url = docs().serve(
+      'p1.html',
+      `<script type="module" src="${script}"></script><main>` +
         `<renh-figure id="a" fig="surface" le="120" r="20"></renh-figure>` +
-        `<renh-figure id="b" fig="sphere" height="200" data-x="1" onclick="x"></renh-figure>` +
+        `<renh-figure id="b" fig="sphere" height="200" data-x="1" title="t"></renh-figure>` +
         `<renh-figure id="c" fig="nope"></renh-figure></main>`,
     );
     await page.goto(url);
@@ -98,9 +98,8 @@ describe('<renh-figure>', () => {
     });
     await page.addInitScript(RECORD);
     const script = new URL('renh-figure.js', base).href;
-    const url = await serveDocsPage(
-      page,
-      base,
+    const url = docs().serve(
+      'p2.html',
       `<script type="module" src="${script}"></script><main id="m"></main>`,
     );
     await page.goto(url);

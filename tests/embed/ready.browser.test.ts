@@ -6,9 +6,10 @@
 import { describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/figures/registry.ts';
 import { collectErrors, useBrowser } from '../browser/browser.ts';
-import { received, recordMessages, serveDocsPage, type Received } from './docs-page.ts';
+import { received, recordMessages, useDocsServer, type Received } from './docs-page.ts';
 
 const browser = useBrowser();
+const docs = useDocsServer(() => inject('baseUrl'));
 
 /** Waits (polling, up to `ms`) until `done` holds for the recorded messages; returns them. */
 async function waitFor(page: import('playwright-core').Page, done: (m: Received[]) => boolean, ms: number) {
@@ -21,7 +22,7 @@ async function waitFor(page: import('playwright-core').Page, done: (m: Received[
 }
 
 const frame = (base: string, query: string) =>
-  `<iframe src="${new URL(`embed.html?${query}`, base).href.replace(/&/g, '&amp;')}" width="640" height="480" style="display:block"></iframe>`;
+  `<iframe src="${new URL(`embed.html?${query}`, base).href.replace(/&/g, '&amp;')}" width="640" height="480"></iframe>`;
 
 describe('embedded figures on another origin', () => {
   it('every figure posts renh:ready within 20 s, most of them below the fold, without scrolling', async () => {
@@ -29,7 +30,7 @@ describe('embedded figures on another origin', () => {
     const page = await browser().context.newPage();
     const errors = collectErrors(page);
     await recordMessages(page);
-    const url = await serveDocsPage(page, base, FIGURE_NAMES.map((f) => frame(base, `fig=${f}`)).join(''));
+    const url = docs().serve('p1.html', FIGURE_NAMES.map((f) => frame(base, `fig=${f}`)).join(''));
     await page.goto(url);
     const below = await page.evaluate(
       () =>
@@ -56,9 +57,8 @@ describe('embedded figures on another origin', () => {
     const base = inject('baseUrl');
     const page = await browser().context.newPage();
     await recordMessages(page);
-    const url = await serveDocsPage(
-      page,
-      base,
+    const url = docs().serve(
+      'p2.html',
       frame(base, 'fig=surface&le=999&r=20&view=heatmap') +
         frame(base, 'fig=nope') +
         frame(base, 'fig=table2&f=2'),

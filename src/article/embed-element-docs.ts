@@ -58,6 +58,7 @@ export function renderElementDocs(host: HTMLElement): void {
   frame.width = '480';
   frame.height = '320';
   frame.style.border = '0';
+  frame.style.maxWidth = '100%';
   const h3 = (t: string) => Object.assign(document.createElement('h3'), { textContent: t });
   const p = (t: string) => Object.assign(document.createElement('p'), { textContent: t });
   host.replaceChildren(

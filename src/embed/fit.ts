@@ -4,6 +4,7 @@
  * plots in small frames (fit.css) and Figure 5's fall-back to its heatmap in a frame too small for the
  * 3-D surface. The figure modules stay as they are: this sets the state they follow and the frame's classes.
  */
+import type { FigureFrames } from '../figures/frames.ts';
 import { figureRow } from '../figures/registry.ts';
 import type { State } from '../state/params.ts';
 import { PARAMS } from '../state/params.ts';
@@ -39,6 +40,29 @@ export function tooSmallForSurface(w: number, h: number): boolean {
 /** The scale (≤ 1) at which a layout of at least `min` fits a frame of w × h CSS px. */
 export function fitScale(w: number, h: number, min: { width: number; height: number }): number {
   return Math.min(1, w / min.width, h / min.height);
+}
+
+/**
+ * Lays `body` out at the scale its figure's smallest legible frame needs in a w × h frame and scales it down
+ * to fit; a figure whose height follows its width (the canvases) may still be taller than that: then the
+ * whole content box is scaled to fit (the contained size). Returns the scale.
+ */
+function scaleBody(body: HTMLElement, w: number, h: number, row: FigureFrames): number {
+  const k0 = row.scrolls ? 1 : fitScale(w, h, row.minFrame);
+  body.style.width = k0 < 1 ? `${w / k0}px` : '';
+  body.style.height = k0 < 1 ? `${h / k0}px` : '';
+  let k = k0;
+  if (!row.scrolls) {
+    const contentH = body.scrollHeight;
+    const contentW = Math.max(body.clientWidth, body.scrollWidth);
+    k = Math.min(k0, h / Math.max(1, contentH), w / Math.max(1, contentW));
+    if (k < k0) {
+      body.style.width = `${contentW}px`;
+      body.style.height = `${h / k}px`;
+    }
+  }
+  body.style.transform = k < 1 ? `scale(${k})` : '';
+  return k;
 }
 
 /**
@@ -87,24 +111,7 @@ export function fitFigure(
         note = null;
       }
     }
-    const row = figureRow(shown);
-    const k0 = row.scrolls ? 1 : fitScale(w, h, row.minFrame);
-    // The layout at the base scale; a figure whose height follows its width (the canvases) may still be
-    // taller than that: then the whole content box is scaled to fit (the contained size).
-    body.style.width = k0 < 1 ? `${w / k0}px` : '';
-    body.style.height = k0 < 1 ? `${h / k0}px` : '';
-    let k = k0;
-    if (!row.scrolls) {
-      const contentH = body.scrollHeight;
-      const contentW = Math.max(body.clientWidth, body.scrollWidth);
-      k = Math.min(k0, h / Math.max(1, contentH), w / Math.max(1, contentW));
-      if (k < k0) {
-        body.style.width = `${contentW}px`;
-        body.style.height = `${h / k}px`;
-      }
-    }
-    body.style.transform = k < 1 ? `scale(${k})` : '';
-    root.dataset.scale = k.toFixed(3);
+    root.dataset.scale = scaleBody(body, w, h, figureRow(shown)).toFixed(3);
     if (s.fig === 'sphere' && autoSize) {
       const legend = body.querySelector<HTMLElement>('.error-legend:not([hidden])');
       const below = legend ? legend.offsetHeight + 8 : 0;

@@ -45,6 +45,13 @@ const orCpu = (gl: () => Promise<MountFigure>, cpu: CpuMount) => async (): Promi
 
 /** One row per figure. */
 export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
+  vectors: {
+    ...FRAMES.vectors,
+    title:
+      'Figure 1: the vectors L, N, E, R and H of the coplanar case, with ρ = [R,E], ν = [N,H] and the f of eq. 5 for that ρ',
+    follows: ['le'],
+    load: () => import('../diagrams/figure1.ts').then((m) => m.mountVectors),
+  },
   lab: {
     ...FRAMES.lab,
     title:
@@ -73,6 +80,13 @@ export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {
       () => import('../scene/quadrics.ts').then((m) => m.mountQuadrics),
       'mountQuadricsWithoutWebGL',
     ),
+  },
+  normal: {
+    ...FRAMES.normal,
+    title:
+      'Figure 4: the hemisphere of normals in the paper’s frame, E = [0,0,1] and L in the xz-plane, with a normal’s angles φ from −x and θ from +y',
+    follows: ['le'],
+    load: () => import('../scene/figure4.ts').then((m) => m.mountNormal),
   },
   surface: {
     ...FRAMES.surface,

@@ -1,26 +1,13 @@
 /**
- * The largest pixel error over all normals (section "Characterizing the Maximum Error", Table 3).
- *
- * Reduction to one dimension. In the paper's frame write N = p·H + q·K + y·ŷ, with H = [−sin β, 0, cos β],
- * K = [cos β, 0, sin β] (β = [L,E]/2) and p = N·H. Then N·L = p cos β − q sin β, N·E = p cos β + q sin β
- * and, by eq. 7, R·E = 2p² − 1 + 2 sin²β · y². For a fixed p, Y therefore grows with y²:
- *  - its largest value has q = 0: N on the great circle through H and the y-axis, φ = 90° − [L,E]/2, where
- *    Y⁺(p) = 255((2cos²β·p² − cos 2β)^r − p^{fr}). Normals with p < 0 give at most Y⁺(0), since N_z ≥ 0
- *    forces q ≥ |p| cos β / sin β.
- *  - its smallest value has y = 0: N coplanar with L and E (θ = 90°), where
- *    Y⁻(p) = 255((2p² − 1)^r − p^{fr}), the negated eq. 6, whatever [L,E] is.
- * Table 3's entry is whichever extreme has the larger magnitude. With the N·L cut-off, Y counts only where
- * N·L > 0: on the meridian N·L = p cos β, so p > 0; in the plane, with N·E ≥ 0 (φ in range), the normal at
- * ν = acos p on L's side of H is drawn for ν ≤ 90° − β (p ≥ sin β), the one away from L for ν < 90° − β.
- * Both are found by a scan in
- * w = p^m (m = the larger exponent, which spreads the highlight's narrow peak evenly over w) refined by
- * golden-section search. A test checks the reduction against a brute-force search over (φ, θ).
+ * The largest pixel error over all normals (section "Characterizing the Maximum Error", Table 3). With
+ * N = p·H + q·K + y·ŷ, Y grows with y² at fixed p = N·H, so its maximum lies on the meridian through H and
+ * its minimum in the plane of L and E: two 1-D searches in the angle from H, exact for any exponent.
+ * The derivation, and the cut-off's boundary supremum, are in src/math/NOTES.md ("The largest error").
  */
-import { acosDeg, DEG } from './angles.ts';
-import { argmaxP } from './minimise.ts';
-import { yCoplanar } from './errors.ts';
-import { clampedPow } from './models.ts';
-import { exponent, inRange } from './validate.ts';
+import { cosDeg, DEG } from './angles.ts';
+import { argmaxAngle } from './minimise.ts';
+import { cosPow, powOneMinus, sinSquared, yCoplanar } from './pixel-error.ts';
+import { blinnExponentOf, exponent, inRange } from './validate.ts';
 
 /** The extreme of Y with the largest magnitude (signed) and where it lies in the paper's frame. */
 export interface MaxError {
@@ -30,38 +17,66 @@ export interface MaxError {
 }
 
 /**
+ * Y⁺ = 255((1 − 2cos²β·sin²ν)^r − cos^n ν): Y on the meridian through H at ν from H (p = cos ν,
+ * s = sin²(ν/2)), where R·E = 2cos²β·p² − cos 2β = 1 − 2cos²β·sin²ν (eq. 7), exact for any exponent.
+ */
+export function yMeridian(p: number, s: number, cb2: number, r: number, n: number): number {
+  return 255 * (powOneMinus(2 * cb2 * sinSquared(p, s), r) - cosPow(p, s, n));
+}
+
+/** ν in degrees from s = sin²(ν/2). */
+export function nuFromS(s: number): number {
+  return (2 * Math.asin(Math.sqrt(s))) / DEG;
+}
+
+/**
+ * A p > 0 on the meridian where Y⁺(p) is within 0.01 of its limit Y⁺(0): Y⁺ loses at most 255·p^{fr}
+ * there (the R.E term only grows with p), so p = (0.005/255)^{1/(fr)}, at most 1e−9. For f·r below about
+ * 0.014 that p underflows and the smallest double is returned, which then falls short by more than 0.01.
+ */
+function nearGrazing(n: number): number {
+  const p = n === 0 ? 1e-9 : Math.min(1e-9, Math.pow(0.005 / 255, 1 / n));
+  return p > 0 ? p : Number.MIN_VALUE;
+}
+
+/**
  * Table 3: the extreme of Y = 255((R·E)^r − (N·H)^{fr}) over all normals with φ, θ ∈ [0°, 180°] that has
  * the largest magnitude, signed, with its (φ, θ); with `cutoff`, over the normals with N·L > 0 only (Y is
  * 0 elsewhere). [L,E] = 180° returns the limit (255 at N = [0, 1, 0] as H → [−1, 0, 0]; 0 with the
  * cut-off, which then zeroes every normal). r = 0 (both models constant 1) gives 0 at the highlight.
- * Throws a RangeError for [L,E] outside [0°, 180°] or a negative or non-finite r or f.
+ * With the cut-off the largest Y may be a supremum, approached as N → ŷ on the boundary N·L = 0 (past
+ * [L,E] = 90°, when f·r is small): that supremum is returned, at a drawn normal attaining it to 0.01.
+ * Exact for every finite exponent (computed in the angle from H, no dot product to round past 1).
+ * Throws a RangeError for [L,E] outside [0°, 180°], a negative or non-finite r or f, or f·r = Infinity.
  */
 export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): MaxError {
   inRange('le', leDeg, 0, 180);
   exponent('r', r);
-  exponent('f', f);
-  const n = f * r;
-  const b = (leDeg * DEG) / 2,
-    cb2 = Math.cos(b) * Math.cos(b),
-    cosLe = Math.cos(2 * b);
+  const n = blinnExponentOf(r, f);
+  const cb = cosDeg(leDeg / 2),
+    cb2 = cb * cb;
   const phiH = 90 - leDeg / 2;
   if (r === 0 || (cutoff && leDeg === 180)) return { value: 0, phiDeg: phiH, thetaDeg: 90 };
   const m = Math.max(n, r, 1);
-  const upper = (p: number) => 255 * (clampedPow(2 * cb2 * p * p - cosLe, r) - clampedPow(p, n));
-  const lower = (p: number) => yCoplanar(p, r, n);
-  // With the cut-off, the meridian's search starts just inside N·L > 0 (a drawn normal, not the zeroed
-  // pole), and the plane's at p = sin β.
-  const pUp = argmaxP(upper, m, cutoff ? 1e-9 : 0),
-    pLo = argmaxP((p) => -lower(p), m, cutoff ? Math.sin(b) : 0);
-  const yUp = upper(pUp),
-    yLo = lower(pLo);
+  const upper = (p: number, s: number) => yMeridian(p, s, cb2, r, n);
+  const lower = (p: number, s: number) => yCoplanar(p, s, r, n);
+  // The meridian is searched from p = 0 even with the cut-off, which zeroes that one normal (N = ŷ, N·L = 0):
+  // when Y⁺ is largest there, its value is a supremum approached as p → 0, returned at a p that attains it
+  // to 0.01. The plane's search starts at p = sin β, a drawn normal.
+  const up = argmaxAngle(upper, m);
+  const atPole = cutoff && upper(0, 0.5) >= upper(up.p, up.s);
+  const lo = argmaxAngle((p, s) => -lower(p, s), m, cutoff ? Math.sin((leDeg * DEG) / 2) : 0);
+  const yUp = atPole ? upper(0, 0.5) : upper(up.p, up.s),
+    yLo = lower(lo.p, lo.s);
   if (yUp >= -yLo) {
-    // N = p·H + √(1 − p²)·ŷ: θ = atan2(p, √(1 − p²)), on the meridian through H (exact for p near 0 too).
-    return { value: yUp, phiDeg: phiH, thetaDeg: Math.atan2(pUp, Math.sqrt(1 - pUp * pUp)) / DEG };
+    // N = p·H + √(1 − p²)·ŷ on the meridian through H: θ = 90° − ν, or atan2(p, √(1 − p²)) near the pole.
+    const p = atPole ? nearGrazing(n) : up.p;
+    const thetaDeg = up.s < 0.25 && !atPole ? 90 - nuFromS(up.s) : Math.atan2(p, Math.sqrt(1 - p * p)) / DEG;
+    return { value: yUp, phiDeg: phiH, thetaDeg };
   }
-  // N coplanar with L and E at ν = acos p from H: on the side away from L (always inside φ ≤ 180°), or,
-  // with the cut-off, on L's side, where N·L = cos(β − ν) > 0 for every p ≥ sin β searched (the other
-  // side's N·L = cos(β + ν) reaches 0 at that end).
-  const nu = acosDeg(pLo);
+  // N coplanar with L and E at ν from H: on the side away from L (always inside φ ≤ 180°), or, with the
+  // cut-off, on L's side, where N·L = cos(β − ν) > 0 for every p ≥ sin β searched (the other side's
+  // N·L = cos(β + ν) reaches 0 at that end).
+  const nu = nuFromS(lo.s);
   return { value: yLo, phiDeg: cutoff ? Math.max(0, phiH - nu) : phiH + nu, thetaDeg: 90 };
 }

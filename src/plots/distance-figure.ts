@@ -1,13 +1,10 @@
 /**
- * fig=distance (issue 6, "Finite eyes and lights"; the paper's remark after eq. 12 that an eye nearer than
- * about 5 units raises the error): the largest |Y| against the distance d of the eye, and of a point light,
- * from the sphere's centre (log axis, 1.5 to 50), with the value at infinity; and below it Figure 5's error
- * surface with the eye at the page's eye distance. Both are computed in workers (a sweep takes from
- * 0.1 s to several seconds) and coalesced by the redraw runner: a stale sweep is cancelled.
+ * fig=distance ("Finite eyes and lights"; the paper's remark after eq. 12): the largest |Y| against the
+ * distance of the eye and of a point light, and Figure 5's surface with the eye at a finite distance.
  */
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../figures/contract.ts';
-import type { ParamName, State } from '../state/params.ts';
+import type { ParamName } from '../state/params.ts';
 import { errorMessage } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
@@ -20,7 +17,7 @@ import {
   type FiniteSurfaceParams,
   type SweepCurve,
 } from './distance-data.ts';
-import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout } from './figure5-traces.ts';
+import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout, Z_RANGE } from './figure5-traces.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
 import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
@@ -149,7 +146,7 @@ function surfaceFigure(
         y: sf.y,
         z: sf.z,
         colorscale: COLORSCALE,
-        zmid: 0,
+        ...Z_RANGE,
         colorbar: COLORBAR,
         hovertemplate: 'φ = %{x:.0f}°, θ = %{y:.0f}°<br>Y = %{z:.3f} pixel levels<extra></extra>',
       },
@@ -164,20 +161,41 @@ function surfaceFigure(
   };
 }
 
-/** fig=distance: the largest error against d for the eye and for a point light, and the finite surface. */
-export const mountDistance: MountFigure = async (root, store): Promise<FigureView> => {
+/** Computes the finite surface for `p` in the background and draws it in `gd`. */
+async function drawFiniteSurface(
+  P: PlotlyStatic,
+  gd: HTMLElement,
+  surfaces: ReturnType<typeof createCompute>,
+  p: FiniteSurfaceParams,
+  figure: HTMLElement,
+): Promise<void> {
+  const sf = await surfaces.run('finiteSurface', p);
+  const { traces, layout } = surfaceFigure(sf, p, plotColors(figure));
+  await P.react(gd, traces, layout, plotConfig());
+}
+
+/** The figure's caption: what each panel shows. */
+const CAPTION =
+  'Top: the largest |Y| over the normals the eye sees (maxErrorAgainstDistance) with the eye at distance ' +
+  'd from the centre of the unit sphere and the light directional, and with a point light at d and the ' +
+  'eye at infinity; the dashed line is the value with both at infinity (Table 3). Y is symmetric in L and ' +
+  'E, so the two curves coincide except where the eye’s horizon (N_z < 1/d) hides the peak. Bottom: Figure 5’s ' +
+  'error surface with the eye at the page’s eye distance (and the point light, when the page has one); ' +
+  'normals the eye cannot see (N_z < 1/d) are left at 0. Both are computed in the background.';
+
+/** The figure's shell: the sweep, the status line, the surface and the caption. */
+function distanceShell(root: HTMLElement) {
   const shell = plotShell(root, 'distance-figure', ['distance-sweep', 'distance-surface']);
   const [sweepGd, surfaceGd] = shell.graphs as [HTMLElement, HTMLElement];
   surfaceGd.before(shell.status);
-  shell.caption.textContent =
-    'Top: the largest |Y| over the normals the eye sees (maxErrorAgainstDistance) with the eye at distance ' +
-    'd from the centre of the unit sphere and the light directional, and with a point light at d and the ' +
-    'eye at infinity; the dashed line is the value with both at infinity (Table 3). Y is symmetric in L and ' +
-    'E, so the two curves coincide except where the eye’s horizon (N_z < 1/d) hides the peak. Bottom: Figure 5’s ' +
-    'error surface with the eye at the page’s eye distance (and the point light, when the page has one); ' +
-    'normals the eye cannot see (N_z < 1/d) are left at 0. Both are computed in the background.';
-  const sweeps = createCompute(),
-    surfaces = createCompute();
+  shell.caption.textContent = CAPTION;
+  return { shell, sweepGd, surfaceGd };
+}
+
+/** fig=distance: the largest error against d for the eye and for a point light, and the finite surface. */
+export const mountDistance: MountFigure = async (root, store): Promise<FigureView> => {
+  const { shell, sweepGd, surfaceGd } = distanceShell(root);
+  const [sweeps, surfaces] = [createCompute(), createCompute()];
   let Plotly: PlotlyStatic | null = null,
     sweepKey = '',
     curves: SweepCurve[] = [],
@@ -188,8 +206,7 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
 
   const drawSweep = async () => {
     const P = await load();
-    const s: Readonly<State> = store.get(),
-      p = finiteParams(s);
+    const p = finiteParams(store.get());
     const key = `${p.le}|${p.r}|${p.f}|${p.cutoff}`;
     const react = () => {
       const { traces, layout } = sweepFigure(curves, p, plotColors(shell.figure));
@@ -219,25 +236,24 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
   };
 
   const drawSurface = async () => {
-    const P = await load();
-    const p = finiteParams(store.get());
-    const sf = await surfaces.run('finiteSurface', p);
-    const { traces, layout } = surfaceFigure(sf, p, plotColors(shell.figure));
-    await P.react(surfaceGd, traces, layout, plotConfig());
+    await drawFiniteSurface(await load(), surfaceGd, surfaces, finiteParams(store.get()), shell.figure);
     shell.figure.dataset.surfaceRevision = String(++revision);
   };
 
   const onError = (err: unknown) => {
     if (err instanceof Cancelled || failed) return;
     failed = true;
-    sweepRunner.dispose();
-    surfaceRunner.dispose();
-    if (Plotly) for (const gd of shell.graphs) purgePlot(Plotly, gd);
+    stop();
     shell.status.textContent = '';
     showMessage(shell.graphs[0] as HTMLElement, `This figure could not be drawn: ${errorMessage(err)}`);
   };
   const sweepRunner = createRedrawRunner(drawSweep, onError, DRAG_PACING);
   const surfaceRunner = createRedrawRunner(drawSurface, onError, DRAG_PACING);
+  /** Stops both runners and frees the plots. */
+  const stop = () => {
+    for (const r of [sweepRunner, surfaceRunner]) r.dispose();
+    if (Plotly) for (const gd of shell.graphs) purgePlot(Plotly, gd);
+  };
   sweepRunner.request();
   surfaceRunner.request();
   await Promise.all([sweepRunner.idle(), surfaceRunner.idle()]);
@@ -250,11 +266,9 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
       surfaceRunner.request();
     },
     dispose() {
-      sweepRunner.dispose();
-      surfaceRunner.dispose();
+      stop();
       sweeps.dispose();
       surfaces.dispose();
-      if (Plotly) for (const gd of shell.graphs) purgePlot(Plotly, gd);
       shell.figure.remove();
     },
   };

@@ -1,7 +1,7 @@
 /**
- * The lab's `lobe` setting (issue 6, "Against a physical reference"): which three models the spheres
+ * The lab's `lobe` setting ("Against a physical reference"): which three models the spheres
  * show, the exposure of the physically based ones, their titles and captions, and each model's value at
- * a point, computed by the math module (src/math/reference.ts) for the readout.
+ * a point, computed by the math module (src/math/physical-lobes.ts) for the readout.
  *
  * The paper's models are pixel values 255·(R·E)^r and 255·(N·H)^n. The others are BRDFs f_r (sr⁻¹), whose
  * normalised peaks exceed 1 and grow with the exponent, so they are shown as what an engine draws: the

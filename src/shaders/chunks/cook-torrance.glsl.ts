@@ -1,5 +1,5 @@
 /**
- * GLSL mirror of cookTorrance (src/math/reference.ts) with its defaults, F = 1 and G = cookTorranceG:
+ * GLSL mirror of cookTorrance (src/math/physical-lobes.ts) with its defaults, F = 1 and G = cookTorranceG:
  * Cook & Torrance 1982's D·G/(4 (N·L)(N·E)) with Beckmann D, 0 where N·L ≤ 0 or N·E ≤ 0.
  */
 export default /* glsl */ `

@@ -1,5 +1,5 @@
 /**
- * GLSL mirror of threeJsBlinnPhong (src/math/reference.ts): three.js r187's BRDF_BlinnPhong,
+ * GLSL mirror of threeJsBlinnPhong (src/math/physical-lobes.ts): three.js r187's BRDF_BlinnPhong,
  * F_Schlick(f0, 1, E·H)·(1/4)·(n/2 + 1)/π·(N·H)^n, with Epic's exp2 fit for (1 − E·H)⁵ and N·H, E·H
  * clamped as three.js's saturate does.
  */

@@ -2,7 +2,7 @@
  * The embedding guide: for each figure, an iframe snippet and the URL parameters it takes, with their
  * defaults and ranges read from the parameter table (so the guide cannot drift from what the URL accepts).
  */
-import { figureRows } from '../figures/registry.ts';
+import { FRAME_PARAMS, figureRows } from '../figures/registry.ts';
 import { PARAMS, urlKey, type Param, type ParamName } from '../state/params.ts';
 
 /** A parameter's accepted values, as the URL parser enforces them. */
@@ -22,7 +22,7 @@ function written(p: Param): string {
 export function renderEmbedDocs(host: HTMLElement): void {
   const base = new URL('embed.html', location.href).href;
   const items = figureRows().map(({ name: fig, row: { title, follows, frame } }) => {
-    const names: ParamName[] = [...follows, 'theme'];
+    const names: ParamName[] = [...follows, ...FRAME_PARAMS];
     const query = new URLSearchParams({ fig });
     const { width, height } = frame;
     const snippet = `<iframe src="${base}?${query.toString()}" title="${fig} figure" width="${width}" height="${height}" style="border:0" loading="lazy"></iframe>`;

@@ -43,23 +43,25 @@ export function fitScale(w: number, h: number, min: { width: number; height: num
 }
 
 /**
- * Lays `body` out at the scale its figure's smallest legible frame needs in a w × h frame and scales it down
- * to fit; a figure whose height follows its width (the canvases) may still be taller than that: then the
- * whole content box is scaled to fit (the contained size). Returns the scale.
+ * Lays `body` over the w × h stage with `pad` px of padding, at the scale its figure's smallest legible
+ * frame needs there, scaled down to fit; a figure whose height follows its width (the canvases) may still
+ * be taller than that: then the whole content box is scaled to fit (the contained size). Returns the scale.
  */
-function scaleBody(body: HTMLElement, w: number, h: number, row: FigureFrames): number {
-  const k0 = row.scrolls ? 1 : fitScale(w, h, row.minFrame);
-  body.style.width = k0 < 1 ? `${w / k0}px` : '';
-  body.style.height = k0 < 1 ? `${h / k0}px` : '';
+function scaleBody(body: HTMLElement, w: number, h: number, pad: number, row: FigureFrames): number {
+  const inner = { w: Math.max(1, w - 2 * pad), h: Math.max(1, h - 2 * pad) };
+  const size = (k: number, contentW = w / k) => {
+    body.style.padding = `${pad / k}px`;
+    body.style.width = `${contentW}px`;
+    body.style.height = `${h / k}px`;
+  };
+  const k0 = row.scrolls ? 1 : fitScale(inner.w, inner.h, row.minFrame);
+  size(k0);
   let k = k0;
   if (!row.scrolls) {
     const contentH = body.scrollHeight;
     const contentW = Math.max(body.clientWidth, body.scrollWidth);
     k = Math.min(k0, h / Math.max(1, contentH), w / Math.max(1, contentW));
-    if (k < k0) {
-      body.style.width = `${contentW}px`;
-      body.style.height = `${h / k}px`;
-    }
+    if (k < k0) size(k, contentW);
   }
   body.style.transform = k < 1 ? `scale(${k})` : '';
   return k;
@@ -79,13 +81,13 @@ export function fitFigure(
   autoSize: boolean,
 ): { notes: () => string[]; stop: () => void } {
   const s0: Readonly<State> = store.get();
-  root.style.padding = `${s0.pad}px`;
   root.classList.add('fit', `fit-${s0.fig}`);
   root.classList.toggle('fit-outline', s0.outline);
+  // The stage holds the body's place in the frame (above the notes); the body lies over it, scaled to fit.
   const stage = document.createElement('div');
   stage.className = 'fit-stage';
+  stage.setAttribute('aria-hidden', 'true');
   body.before(stage);
-  stage.append(body);
   const askedView = s0.view;
   let note: HTMLElement | null = null;
   const fit = () => {
@@ -111,11 +113,14 @@ export function fitFigure(
         note = null;
       }
     }
-    root.dataset.scale = scaleBody(body, w, h, figureRow(shown)).toFixed(3);
+    body.style.top = `${stage.offsetTop}px`;
+    body.style.left = `${stage.offsetLeft}px`;
+    root.dataset.scale = scaleBody(body, w, h, s.pad, figureRow(shown)).toFixed(3);
     if (s.fig === 'sphere' && autoSize) {
       const legend = body.querySelector<HTMLElement>('.error-legend:not([hidden])');
       const below = legend ? legend.offsetHeight + 8 : 0;
-      const size = autoSphereSize(body.clientWidth, body.clientHeight, below);
+      const padPx = parseFloat(body.style.padding) || 0;
+      const size = autoSphereSize(body.clientWidth - 2 * padPx, body.clientHeight - 2 * padPx, below);
       if (size !== s.size) store.set({ size });
     }
   };

@@ -4,7 +4,7 @@
  * corrected, a figure that could not be drawn), then `renh:ready` once it is drawn, with the parameters
  * in force and the notes shown. Every message names its figure; none carries markup.
  */
-import { figureRow, isFigureName, type FigureName } from '../figures/registry.ts';
+import { FRAME_PARAMS, figureRow, isFigureName, type FigureName } from '../figures/registry.ts';
 import type { ParamName, State } from '../state/params.ts';
 import { urlKey } from '../state/params.ts';
 
@@ -37,7 +37,7 @@ export function requestedFigure(search: string): string | null {
 
 /** The parameters of `state` that figure `fig` draws with, by URL key (size=auto stays 'auto'). */
 export function paramsInForce(fig: FigureName, state: Readonly<State>, autoSize = false): ParamsInForce {
-  const names: ParamName[] = [...figureRow(fig).follows, 'theme', 'pad'];
+  const names: ParamName[] = [...figureRow(fig).follows, ...FRAME_PARAMS];
   const out: ParamsInForce = {};
   for (const name of names) out[urlKey(name)] = name === 'size' && autoSize ? 'auto' : state[name];
   return out;

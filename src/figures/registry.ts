@@ -15,7 +15,7 @@ export { FIGURE_NAMES, isFigureName, type FigureName } from './names.ts';
 export interface FigureRow extends FigureFrames {
   /** What the figure shows, in a sentence (its text alternative and its guide entry start with it). */
   readonly title: string;
-  /** The URL parameters it follows, besides fig and theme (which every figure takes). */
+  /** The URL parameters it follows, besides fig and the frame's (FRAME_PARAMS, which every figure takes). */
   readonly follows: readonly ParamName[];
   /** Its module's mount, imported on first use. */
   readonly load: () => Promise<MountFigure>;
@@ -42,6 +42,9 @@ const orCpu = (gl: () => Promise<MountFigure>, cpu: CpuMount) => async (): Promi
     }
   };
 };
+
+/** The parameters every figure takes besides fig: its colours (theme) and its embed frame's padding (pad). */
+export const FRAME_PARAMS: readonly ParamName[] = ['theme', 'pad'];
 
 /** One row per figure. */
 export const FIGURES: Readonly<Record<FigureName, FigureRow>> = {

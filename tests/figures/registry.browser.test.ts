@@ -6,7 +6,7 @@
  */
 import type { Page } from 'playwright-core';
 import { describe, expect, inject, it } from 'vitest';
-import { FIGURE_NAMES, figureRow } from '../../src/figures/registry.ts';
+import { FIGURE_NAMES, FRAME_PARAMS, figureRow } from '../../src/figures/registry.ts';
 import { PARAMS, urlKey, type ParamName } from '../../src/state/params.ts';
 import { collectErrors, openFigure, useBrowser } from '../browser/browser.ts';
 
@@ -26,6 +26,7 @@ const CHANGED: Partial<Record<ParamName, string>> = {
   model: 'nh',
   lobe: 'normalized',
   size: '200',
+  outline: '1',
   view: 'heatmap',
 };
 /**
@@ -38,8 +39,10 @@ const CONTEXT: Partial<Record<ParamName, string>> = {
   model: 'error',
   le: '150',
 };
-/** The parameters any figure may follow: all but fig and theme, which every figure takes. */
-const FOLLOWABLE = (Object.keys(PARAMS) as ParamName[]).filter((n) => n !== 'fig' && n !== 'theme');
+/** The parameters any figure may follow: all but fig and the frame's (theme, pad), which every figure takes. */
+const FOLLOWABLE = (Object.keys(PARAMS) as ParamName[]).filter(
+  (n) => n !== 'fig' && !FRAME_PARAMS.includes(n),
+);
 
 it('gives every followable parameter a changed value', () => {
   expect(FOLLOWABLE.filter((n) => CHANGED[n] === undefined)).toEqual([]);
@@ -123,7 +126,7 @@ describe('the figure registry', () => {
         const { frame, follows } = figureRow(fig);
         expect(e.snippet).toContain(`embed.html?fig=${fig}"`);
         expect(e.snippet).toContain(`width="${frame.width}" height="${frame.height}"`);
-        expect(e.params).toEqual([...follows.map(urlKey), 'theme']);
+        expect(e.params).toEqual([...follows, ...FRAME_PARAMS].map(urlKey));
       });
       expect(errors).toEqual([]);
     } finally {

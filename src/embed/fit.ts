@@ -54,7 +54,7 @@ function scaleBody(body: HTMLElement, w: number, h: number, pad: number, row: Fi
     body.style.width = `${contentW}px`;
     body.style.height = `${h / k}px`;
   };
-  const k0 = row.scrolls ? 1 : fitScale(inner.w, inner.h, row.minFrame);
+  const k0 = row.scrolls || row.relayouts ? 1 : fitScale(inner.w, inner.h, row.minFrame);
   size(k0);
   let k = k0;
   if (!row.scrolls) {
@@ -113,6 +113,8 @@ export function fitFigure(
         note = null;
       }
     }
+    const { minFrame } = figureRow(shown);
+    root.classList.toggle('fit-compact', w < minFrame.width || h < minFrame.height);
     body.style.top = `${stage.offsetTop}px`;
     body.style.left = `${stage.offsetLeft}px`;
     root.dataset.scale = scaleBody(body, w, h, s.pad, figureRow(shown)).toFixed(3);

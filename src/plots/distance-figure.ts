@@ -8,7 +8,7 @@ import type { ParamName } from '../state/params.ts';
 import { errorMessage } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
-import { axis, COLORS, panelTitle } from './plot-layout.ts';
+import { axis, COLORS, compactLayout, compactTraces, panelTitle } from './plot-layout.ts';
 import { DRAG_PACING, plotShell } from './plot-shell.ts';
 import {
   finiteParams,
@@ -171,7 +171,8 @@ async function drawFiniteSurface(
 ): Promise<void> {
   const sf = await surfaces.run('finiteSurface', p);
   const { traces, layout } = surfaceFigure(sf, p, plotColors(figure));
-  await P.react(gd, traces, layout, plotConfig());
+  const [w, h] = [gd.clientWidth, gd.clientHeight];
+  await P.react(gd, compactTraces(traces, w, h), compactLayout(layout, w, h), plotConfig());
 }
 
 /** The figure's caption: what each panel shows. */
@@ -210,7 +211,12 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     const key = `${p.le}|${p.r}|${p.f}|${p.cutoff}`;
     const react = () => {
       const { traces, layout } = sweepFigure(curves, p, plotColors(shell.figure));
-      return P.react(sweepGd, traces, layout, plotConfig());
+      return P.react(
+        sweepGd,
+        traces,
+        compactLayout(layout, sweepGd.clientWidth, sweepGd.clientHeight),
+        plotConfig(),
+      );
     };
     if (key !== sweepKey) {
       curves = [];

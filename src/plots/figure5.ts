@@ -23,7 +23,8 @@ import { hasWebGL } from '../ui/webgl.ts';
 // Plotly's WebGL scene draws on the next animation frame, after Plotly.react resolves (none comes off screen).
 import { nextFrame } from '../ui/next-frame.ts';
 import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
-import { plotShell } from './plot-shell.ts';
+import { compactLayout, compactTraces } from './plot-layout.ts';
+import { isCompact, plotShell } from './plot-shell.ts';
 import {
   computeSurface,
   errorAt,
@@ -148,13 +149,14 @@ function figure5Drawing(ui: Figure5Shell, store: Store, kindOf: (s: Readonly<Sta
   let Plotly: PlotlyStatic | null = null,
     drawnKind: Kind | null = null,
     drawnNarrow = false,
+    drawnCompact = false,
     revision = 0;
   const d = {
     marker: null as HoverNormal | null,
     // A phone's column (under NARROW_PX): the colour bar below, the camera further back (figure5-traces.ts).
     isNarrow: () => ui.gd.clientWidth > 0 && ui.gd.clientWidth < NARROW_PX,
-    /** Whether the drawn surface was laid out for the other side of NARROW_PX. */
-    stale: () => drawnKind === 'surface' && d.isNarrow() !== drawnNarrow,
+    /** Whether the drawn surface was laid out for the other side of NARROW_PX, the heatmap of COMPACT_BELOW. */
+    stale: () => (drawnKind === 'surface' ? d.isNarrow() !== drawnNarrow : isCompact(ui.gd) !== drawnCompact),
     purge: () => void (Plotly && purgePlot(Plotly, ui.gd)),
     async draw() {
       const t0 = performance.now();
@@ -168,8 +170,15 @@ function figure5Drawing(ui: Figure5Shell, store: Store, kindOf: (s: Readonly<Sta
       // Switching views frees the other view's WebGL context at once.
       if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, ui.gd);
       drawnNarrow = d.isNarrow();
-      const traces = kind === 'surface' ? surfaceTraces(data, drawnNarrow) : heatmapTraces(data);
-      const layout = kind === 'surface' ? surfaceLayout(data, colors, drawnNarrow) : heatmapLayout(colors);
+      drawnCompact = isCompact(ui.gd);
+      const traces =
+        kind === 'surface'
+          ? surfaceTraces(data, drawnNarrow)
+          : compactTraces(heatmapTraces(data), ui.gd.clientWidth, ui.gd.clientHeight);
+      const layout =
+        kind === 'surface'
+          ? surfaceLayout(data, colors, drawnNarrow)
+          : compactLayout(heatmapLayout(colors), ui.gd.clientWidth, ui.gd.clientHeight);
       ui.gd.classList.toggle('plot-graph-2d', kind === 'heatmap');
       // The text first, so that Plotly sizes the plot to the space the text leaves (embedded figures).
       ui.toggle.textContent = kind === 'surface' ? 'Show as a 2-D heatmap' : 'Show as a 3-D surface';
@@ -238,7 +247,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     },
     PACING,
   );
-  // The figure redraws when its width crosses NARROW_PX, as a phone turns or an embedding frame resizes.
+  // The figure redraws when its size crosses NARROW_PX or COMPACT_BELOW, as a phone turns or a frame resizes.
   const widths = new ResizeObserver(() => {
     if (drawing.stale()) runner.request();
   });

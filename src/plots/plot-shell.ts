@@ -4,6 +4,7 @@ import type { FigureView } from '../figures/contract.ts';
 import { errorMessage } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
+import { compactLayout, COMPACT_BELOW } from './plot-layout.ts';
 import { loadPlotly, plotConfig, purgePlot } from './plotly.ts';
 import './plots.css';
 import './beyond.css';
@@ -44,6 +45,13 @@ export function plotShell(root: HTMLElement, className: string, graphs: readonly
   return { figure, graphs: gds, status, caption };
 }
 
+/** Whether graph `gd` is small enough for the compact layout (compactLayout). */
+export function isCompact(gd: HTMLElement): boolean {
+  const w = gd.clientWidth,
+    h = gd.clientHeight;
+  return w > 0 && h > 0 && (w < COMPACT_BELOW.width || h < COMPACT_BELOW.height);
+}
+
 /** Draws `figure()` in the shell's one graph, and again (paced) on every update. */
 export async function runPlotFigure(
   shell: PlotShell,
@@ -51,13 +59,15 @@ export async function runPlotFigure(
 ): Promise<FigureView> {
   const gd = shell.graphs[0] as HTMLElement;
   let Plotly: PlotlyStatic | null = null,
-    revision = 0;
+    revision = 0,
+    compact = false;
   const draw = async () => {
     Plotly ??= await loadPlotly();
     // `figure` writes the status text first: embedded, the graph takes the height the text leaves when
     // Plotly measures it.
     const { traces, layout } = await figure();
-    await Plotly.react(gd, traces, layout, plotConfig());
+    compact = isCompact(gd);
+    await Plotly.react(gd, traces, compactLayout(layout, gd.clientWidth, gd.clientHeight), plotConfig());
     shell.figure.dataset.revision = String(++revision);
   };
   const runner = createRedrawRunner(
@@ -70,6 +80,11 @@ export async function runPlotFigure(
     },
     DRAG_PACING,
   );
+  // A graph resized across COMPACT_BELOW (a frame resized, a phone turned) is laid out again.
+  const sizes = new ResizeObserver(() => {
+    if (isCompact(gd) !== compact) runner.request();
+  });
+  sizes.observe(gd);
   runner.request();
   await runner.idle();
   return {
@@ -77,6 +92,7 @@ export async function runPlotFigure(
       runner.request();
     },
     dispose() {
+      sizes.disconnect();
       runner.dispose();
       if (Plotly) purgePlot(Plotly, gd);
       shell.figure.remove();

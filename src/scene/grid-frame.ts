@@ -6,7 +6,7 @@
 import type { Store } from '../state/store.ts';
 import { GRID_LE, GRID_ROWS, PAPER_GRID_R } from './grid-cells.ts';
 
-const MAX_SIDE = 900;
+const MAX_SIDE = 1400;
 
 /** The frame's element and what its owner updates. */
 export interface GridFrame {

@@ -35,7 +35,7 @@ type Slot = 0 | 1 | 2;
 const SLOTS: readonly Slot[] = [0, 1, 2];
 /** One value per sphere. */
 const perSlot = <T>(make: (k: Slot) => T): [T, T, T] => [make(0), make(1), make(2)];
-const MAX_WIDTH = 960;
+const MAX_WIDTH = 1600;
 
 /** The sphere material's model for a panel; three.js's own sphere leaves its slot's material idle. */
 const modelOf = (p: Panel): Model | null => (p === 'meshPhong' ? null : p);

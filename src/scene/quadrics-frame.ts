@@ -17,7 +17,7 @@ export const SHAPES = ['bottle cap', 'cylinder', 'sphere'] as const;
 /** The light: [L,E] and its azimuth about the eye axis (from the upper left). The paper does not give its own. */
 const LIGHT_LE = 50;
 const LIGHT_AZ = 40;
-const MAX_WIDTH = 1000;
+const MAX_WIDTH = 1600;
 /** The canvas's width in cells: the last column's left edge (columnX, with the half-cell gap) plus one. */
 export const COLUMNS = columnX(MODELS.length * EXPONENTS.length - 1) + 1;
 
@@ -79,8 +79,10 @@ export function createQuadricsFrame(canvas: HTMLCanvasElement): QuadricsFrame {
       });
     },
     fitCell(root) {
+      // As wide as the column allows and no taller than the window (less the titles and heads).
       const avail = (root.clientWidth || MAX_WIDTH) - (rows.offsetWidth || 90) - 8;
-      return Math.max(24, Math.floor(Math.min(MAX_WIDTH, avail) / COLUMNS));
+      const byHeight = (innerHeight - 70) / SHAPES.length;
+      return Math.max(24, Math.floor(Math.min(MAX_WIDTH / COLUMNS, avail / COLUMNS, byHeight)));
     },
     setCell(cell) {
       element.style.setProperty('--quadrics-cell', `${cell}px`);

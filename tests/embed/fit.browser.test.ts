@@ -1,6 +1,6 @@
 /**
  * Every figure fitted to a frame of 240×180, 640×480 and 1600×1200: no scroll bars unless its row says it
- * scrolls (the tables), no text outside the frame, and a drawing that takes a good part of the frame.
+ * scrolls (the tables), no text outside the frame, and a drawing over half the frame at least.
  */
 import { describe, expect, inject, it } from 'vitest';
 import { FIGURE_NAMES, figureRow } from '../../src/figures/registry.ts';
@@ -13,23 +13,6 @@ const SIZES = [
   [640, 480],
   [1600, 1200],
 ] as const;
-
-/**
- * What does not fit yet, by frame and figure (each stays listed in the embedding work's report until fixed):
- * the lab's phone layout and Figure 2 at 240×180 scale down to a small part of the frame, Table 3 scrolls
- * away from its top-left corner, the identity explorer's terms table runs past the frame's foot; the
- * reference figure scrolls at 640×480; at 1600×1200 the lab, Figure 3 and Table 1 stay at their own width.
- */
-const NOT_YET = new Set([
-  '240×180 lab: cover',
-  '240×180 grid: cover',
-  '240×180 table3: cover',
-  '240×180 identity: text',
-  '640×480 reference: scroll',
-  '1600×1200 lab: cover',
-  '1600×1200 quadrics: cover',
-  '1600×1200 table1: cover',
-]);
 
 describe('embedded figures fit their frame', () => {
   for (const [width, height] of SIZES)
@@ -81,12 +64,11 @@ describe('embedded figures fit their frame', () => {
         });
         const row = figureRow(fig);
         if (!row.scrolls) {
-          if (r.scrolls && !NOT_YET.has(`${width}×${height} ${fig}: scroll`))
-            failures.push(`${fig}: scroll bars`);
-          if (r.outside.length > 0 && !NOT_YET.has(`${width}×${height} ${fig}: text`))
+          if (r.scrolls) failures.push(`${fig}: scroll bars`);
+          if (r.outside.length > 0)
             failures.push(`${fig}: text outside the frame: ${r.outside.slice(0, 3).join(' | ')}`);
         }
-        if (r.cover < 0.25 && !NOT_YET.has(`${width}×${height} ${fig}: cover`))
+        if (r.cover < 0.5)
           failures.push(`${fig}: the drawing covers ${(r.cover * 100).toFixed(0)}% of the frame`);
       }
       expect(failures).toEqual([]);

@@ -95,7 +95,7 @@ export function compactLayout(layout: Layout, w: number, h: number): Layout {
   out.annotations = ((layout.annotations ?? []) as Layout[]).map((a) => ({
     ...a,
     // About 6 px a character at 10 px type.
-    text: shortTitle(String(a.text ?? ''), Math.floor((w - 12) / 6)),
+    text: typeof a.text === 'string' ? shortTitle(a.text, Math.floor((w - 12) / 6)) : a.text,
     font: { ...(a.font as Layout | undefined), size: 10 },
   }));
   const tiny = w < NO_LEGEND_BELOW.width || h < NO_LEGEND_BELOW.height;

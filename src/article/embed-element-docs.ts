@@ -30,12 +30,14 @@ function framesTable(): HTMLTableElement {
   }
   const body = table.createTBody();
   for (const fig of FIGURE_NAMES) {
-    const { frame, minFrame, scrolls } = FRAMES[fig];
+    const { frame, minFrame, scrolls, relayouts } = FRAMES[fig];
     const smaller = scrolls
       ? 'scrolls (the rows keep their size)'
       : fig === 'surface'
         ? 'shows its heatmap, with a note'
-        : 'is scaled down to fit, labels and all';
+        : relayouts
+          ? 'takes its compact layout: fewer ticks, short titles, no caption, a small legend or none'
+          : 'is scaled down to fit, labels and all';
     const row = body.insertRow();
     for (const t of [fig, `${frame.width}×${frame.height}`, `${minFrame.width}×${minFrame.height}`, smaller])
       row.insertCell().textContent = t;
@@ -93,8 +95,10 @@ export function renderElementDocs(host: HTMLElement): void {
     p(
       'pad=PX (default 4) keeps the figure off the frame’s edge; black canvases get a visible edge. The ' +
         'sphere’s size=auto (the default in an embed) draws the largest sphere the frame holds, and outline=1 ' +
-        'rounds it and draws its rim. Below its smallest legible frame a figure is scaled down to fit (the ' +
-        'tables scroll instead), and Figure 5’s 3-D surface shows its heatmap.',
+        'rounds it and draws its rim. Below its smallest legible frame a plot takes a compact layout (fewer ' +
+        'ticks, short titles, the legend small or gone), a three.js figure or diagram is scaled down to fit, the ' +
+        'tables scroll, and Figure 5’s 3-D surface shows its heatmap (with a note saying so). theme and pad are ' +
+        'taken by every figure.',
     ),
     framesTable(),
   );

@@ -25,7 +25,7 @@ export interface FigureFrames {
 /** The frames of every figure. */
 export const FRAMES: Readonly<Record<FigureName, FigureFrames>> = {
   vectors: { frame: { width: 640, height: 520 }, minFrame: { width: 360, height: 320 } },
-  lab: { frame: { width: 640, height: 600 }, minFrame: { width: 480, height: 440 } },
+  lab: { frame: { width: 640, height: 600 }, minFrame: { width: 640, height: 600 } },
   sphere: { frame: { width: 300, height: 300 }, minFrame: { width: 120, height: 120 } },
   grid: { frame: { width: 640, height: 540 }, minFrame: { width: 400, height: 340 } },
   quadrics: { frame: { width: 640, height: 260 }, minFrame: { width: 400, height: 170 } },

@@ -45,30 +45,28 @@ export function fitScale(w: number, h: number, min: { width: number; height: num
 /**
  * Lays `body` over the w × h stage with `pad` px of padding, at the scale its figure's smallest legible
  * frame needs there, scaled down to fit; a figure whose height follows its width (the canvases) may still
- * be taller than that: then the whole content box is scaled to fit (the contained size). Returns the scale.
+ * be taller than that: then it is scaled further, keeping the width it was laid out at (so that a figure
+ * sized by its width does not grow again) and centred across. Returns the scale and the left offset.
  */
-function scaleBody(body: HTMLElement, w: number, h: number, pad: number, row: FigureFrames): number {
+function scaleBody(body: HTMLElement, w: number, h: number, pad: number, row: FigureFrames) {
   const inner = { w: Math.max(1, w - 2 * pad), h: Math.max(1, h - 2 * pad) };
-  const size = (k: number, contentW = w / k) => {
-    body.style.padding = `${pad / k}px`;
-    body.style.width = `${contentW}px`;
-    body.style.height = `${h / k}px`;
-  };
   const k0 = row.scrolls || row.relayouts ? 1 : fitScale(inner.w, inner.h, row.minFrame);
-  size(k0);
+  body.style.padding = `${pad / k0}px`;
+  body.style.width = `${w / k0}px`;
+  body.style.height = `${h / k0}px`;
   let k = k0;
   if (!row.scrolls) {
     const contentH = body.scrollHeight;
     const contentW = Math.max(body.clientWidth, body.scrollWidth);
     k = Math.min(k0, h / Math.max(1, contentH), w / Math.max(1, contentW));
-    if (k < k0) size(k, contentW);
+    if (k < k0) body.style.height = `${h / k}px`;
   }
   body.style.transform = k < 1 ? `scale(${k})` : '';
-  return k;
+  return { k, left: Math.max(0, (w - body.offsetWidth * k) / 2) };
 }
 
 /**
- * Fits the figure of `store` to the frame: pads `root`, marks it for fit.css, and keeps the figure in step
+ * Fits the figure of `store` to the frame: pads its body, marks `root` for fit.css, and keeps the figure in step
  * with the frame's size. A frame smaller than the figure's smallest legible layout (its registry row's
  * minFrame) gets that layout scaled down to fit, labels and all, unless the figure scrolls instead (the
  * tables); the sphere (size=auto) and Figure 5 (its heatmap in a small frame) change their state.
@@ -115,9 +113,10 @@ export function fitFigure(
     }
     const { minFrame } = figureRow(shown);
     root.classList.toggle('fit-compact', w < minFrame.width || h < minFrame.height);
+    const { k, left } = scaleBody(body, w, h, s.pad, figureRow(shown));
     body.style.top = `${stage.offsetTop}px`;
-    body.style.left = `${stage.offsetLeft}px`;
-    root.dataset.scale = scaleBody(body, w, h, s.pad, figureRow(shown)).toFixed(3);
+    body.style.left = `${stage.offsetLeft + left}px`;
+    root.dataset.scale = k.toFixed(3);
     if (s.fig === 'sphere' && autoSize) {
       const legend = body.querySelector<HTMLElement>('.error-legend:not([hidden])');
       const below = legend ? legend.offsetHeight + 8 : 0;

@@ -31,7 +31,8 @@ describe('embedded figures on another origin', () => {
     const errors = collectErrors(page);
     await recordMessages(page);
     const url = docs().serve('p1.html', FIGURE_NAMES.map((f) => frame(base, `fig=${f}`)).join(''));
-    await page.goto(url);
+    // Loading seventeen frames' documents on a loaded machine can take longer than goto's default 30 s.
+    await page.goto(url, { timeout: 120_000 });
     const below = await page.evaluate(
       () =>
         [...document.querySelectorAll('iframe')].filter((f) => f.getBoundingClientRect().top > innerHeight)

@@ -139,7 +139,10 @@ function labText(layout: LabLayout, spheres: LabSpheres) {
 /** Sizes the lab to `root` (three cells in a row, at most MAX_WIDTH wide and fitting the window's height). */
 function fitLab(root: HTMLElement, view: GlView, spheres: LabSpheres, layout: LabLayout): () => void {
   const resize = () => {
-    const width = Math.min(root.clientWidth || MAX_WIDTH, MAX_WIDTH, 3 * (innerHeight - 110));
+    // The content box's width: an embed pads the figure's root (pad=).
+    const cs = getComputedStyle(root);
+    const inner = root.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight);
+    const width = Math.min(inner || MAX_WIDTH, MAX_WIDTH, 3 * (innerHeight - 110));
     const next = Math.max(60, Math.floor(width / 3));
     if (next === spheres.cell) return;
     spheres.cell = next;

@@ -103,7 +103,8 @@ export function fitFigure(
         const { width, height } = figureRow('surface').minFrame;
         note = showMessage(
           root,
-          `Shown as a heatmap: the 3-D surface needs a ${width}×${height} px frame.`,
+          // One short line in a 240 px frame: the note keeps the figure most of a small frame.
+          `Heatmap: the 3-D view needs ${width}×${height} px.`,
           'figure-note',
         );
       } else if (!small && note) {

@@ -93,14 +93,19 @@ describe('embedded figures fit their frame', () => {
           return { scrolls, outside, cover };
         });
         const row = figureRow(fig);
-        if (!row.scrolls) {
-          if (r.scrolls && !NOT_YET.has(`${width}×${height} ${fig}: scroll`))
-            failures.push(`${fig}: scroll bars`);
-          if (r.outside.length > 0 && !NOT_YET.has(`${width}×${height} ${fig}: text`))
-            failures.push(`${fig}: text outside the frame: ${r.outside.slice(0, 3).join(' | ')}`);
-        }
-        if (r.cover < 0.5 && !NOT_YET.has(`${width}×${height} ${fig}: cover`))
-          failures.push(`${fig}: the drawing covers ${(r.cover * 100).toFixed(0)}% of the frame`);
+        // Each check that fails is a failure unless NOT_YET lists it; one NOT_YET lists that passes is too.
+        const check = (what: string, bad: boolean, says: string) => {
+          const listed = NOT_YET.has(`${width}×${height} ${fig}: ${what}`);
+          if (bad && !listed) failures.push(`${fig}: ${says}`);
+          if (!bad && listed) failures.push(`${fig}: fits now (${what}): take it off NOT_YET`);
+        };
+        check('scroll', !row.scrolls && r.scrolls, 'scroll bars');
+        check(
+          'text',
+          !row.scrolls && r.outside.length > 0,
+          `text outside the frame: ${r.outside.slice(0, 3).join(' | ')}`,
+        );
+        check('cover', r.cover < 0.5, `the drawing covers ${(r.cover * 100).toFixed(0)}% of the frame`);
       }
       expect(failures).toEqual([]);
       expect(errors).toEqual([]);

@@ -8,8 +8,8 @@ import type { ParamName } from '../state/params.ts';
 import { errorMessage } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
-import { axis, COLORS, compactLayout, compactTraces, panelTitle } from './plot-layout.ts';
-import { DRAG_PACING, plotShell } from './plot-shell.ts';
+import { axis, COLORS, panelTitle } from './plot-layout.ts';
+import { DRAG_PACING, plotShell, reactFitted } from './plot-shell.ts';
 import {
   finiteParams,
   SWEEP,
@@ -19,7 +19,7 @@ import {
 } from './distance-data.ts';
 import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout, Z_RANGE } from './figure5-traces.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
-import { loadPlotly, plotColors, plotConfig, purgePlot, type PlotColors } from './plotly.ts';
+import { loadPlotly, plotColors, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
 
 /** The settings that change the sweeps (the others change only what is drawn over them). */
@@ -171,8 +171,7 @@ async function drawFiniteSurface(
 ): Promise<void> {
   const sf = await surfaces.run('finiteSurface', p);
   const { traces, layout } = surfaceFigure(sf, p, plotColors(figure));
-  const [w, h] = [gd.clientWidth, gd.clientHeight];
-  await P.react(gd, compactTraces(traces, w, h), compactLayout(layout, w, h), plotConfig());
+  await reactFitted(P, gd, traces, layout);
 }
 
 /** The figure's caption: what each panel shows. */
@@ -211,12 +210,7 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     const key = `${p.le}|${p.r}|${p.f}|${p.cutoff}`;
     const react = () => {
       const { traces, layout } = sweepFigure(curves, p, plotColors(shell.figure));
-      return P.react(
-        sweepGd,
-        traces,
-        compactLayout(layout, sweepGd.clientWidth, sweepGd.clientHeight),
-        plotConfig(),
-      );
+      return reactFitted(P, sweepGd, traces, layout);
     };
     if (key !== sweepKey) {
       curves = [];

@@ -4,7 +4,7 @@ import type { FigureView } from '../figures/contract.ts';
 import { errorMessage } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
-import { compactLayout, COMPACT_BELOW } from './plot-layout.ts';
+import { compactLayout, compactTraces, COMPACT_BELOW } from './plot-layout.ts';
 import { loadPlotly, plotConfig, purgePlot } from './plotly.ts';
 import './plots.css';
 import './beyond.css';
@@ -45,6 +45,18 @@ export function plotShell(root: HTMLElement, className: string, graphs: readonly
   return { figure, graphs: gds, status, caption };
 }
 
+/** Plotly.react of `traces` and `layout` into `gd`, in their compact form when `gd` is small (compactLayout). */
+export function reactFitted(
+  P: PlotlyStatic,
+  gd: HTMLElement,
+  traces: Trace[],
+  layout: Layout,
+): Promise<unknown> {
+  const w = gd.clientWidth,
+    h = gd.clientHeight;
+  return P.react(gd, compactTraces(traces, w, h), compactLayout(layout, w, h), plotConfig());
+}
+
 /** Whether graph `gd` is small enough for the compact layout (compactLayout). */
 export function isCompact(gd: HTMLElement): boolean {
   const w = gd.clientWidth,
@@ -67,7 +79,7 @@ export async function runPlotFigure(
     // Plotly measures it.
     const { traces, layout } = await figure();
     compact = isCompact(gd);
-    await Plotly.react(gd, traces, compactLayout(layout, gd.clientWidth, gd.clientHeight), plotConfig());
+    await reactFitted(Plotly, gd, traces, layout);
     shell.figure.dataset.revision = String(++revision);
   };
   const runner = createRedrawRunner(

@@ -15,33 +15,24 @@ const SIZES = [
 ] as const;
 
 /**
- * What does not fit yet, by frame and figure, as measured (the embedding work's report lists each): the
- * plots take their compact layout and fit everywhere; these canvases, diagrams and tables do not yet fill
- * half the frame (their aspect or their fixed size), Figure 1 scrolls at 240×180, and the identity
- * explorer's terms run past a 240×180 frame's foot.
+ * What does not fit yet, by frame and figure, as measured (the embedding work's report lists each; an entry
+ * that fits fails the test): the plots, Figures 1 and 4, the sphere and the tables fill their frames; the
+ * wide canvases do not cover half of a 4:3 frame (the lab's row of three spheres is 3:1, Figure 3 about
+ * 2.4:1, Figure 2 with its row labels a little wider than square), nor do Tables 1 and 2 the height of a
+ * 1600×1200 one; the identity explorer's terms scroll inside their box in a 240×180 frame.
  */
 const NOT_YET = new Set([
-  '240×180 vectors: scroll',
-  '240×180 vectors: cover',
   '240×180 lab: cover',
   '240×180 grid: cover',
   '240×180 quadrics: cover',
-  '240×180 normal: cover',
-  '240×180 table1: cover',
-  '240×180 table2: cover',
-  '240×180 table3: cover',
   '240×180 identity: text',
   '640×480 lab: cover',
   '640×480 grid: cover',
   '640×480 quadrics: cover',
-  '640×480 table1: cover',
-  '1600×1200 vectors: cover',
   '1600×1200 lab: cover',
   '1600×1200 quadrics: cover',
-  '1600×1200 normal: cover',
   '1600×1200 table1: cover',
   '1600×1200 table2: cover',
-  '1600×1200 table3: cover',
 ]);
 
 describe('embedded figures fit their frame', () => {

@@ -3,6 +3,7 @@ import { defineConfig } from 'vite';
 import { articleHtml } from './vite-plugins/article-html.ts';
 import { contentSecurityPolicy } from './vite-plugins/csp.ts';
 import { plotlySource } from './vite-plugins/plotly-source.ts';
+import { renhFigureEntry } from './vite-plugins/renh-figure-entry.ts';
 
 /** Whether `npm run dev` has a desktop to open a browser on; without one it only prints the URL. */
 const desktop =
@@ -13,7 +14,7 @@ const desktop =
 export default defineConfig({
   base: './',
   server: { open: desktop },
-  plugins: [articleHtml(), plotlySource(), contentSecurityPolicy()],
+  plugins: [articleHtml(), plotlySource(), contentSecurityPolicy(), renhFigureEntry()],
   build: {
     target: 'es2022',
     // Fonts stay files (a data: font would need font-src data: in the policy, vite-plugins/csp.ts); the rest as Vite decides.

@@ -35,7 +35,7 @@ type Slot = 0 | 1 | 2;
 const SLOTS: readonly Slot[] = [0, 1, 2];
 /** One value per sphere. */
 const perSlot = <T>(make: (k: Slot) => T): [T, T, T] => [make(0), make(1), make(2)];
-const MAX_WIDTH = 960;
+const MAX_WIDTH = 1600;
 
 /** The sphere material's model for a panel; three.js's own sphere leaves its slot's material idle. */
 const modelOf = (p: Panel): Model | null => (p === 'meshPhong' ? null : p);
@@ -139,7 +139,10 @@ function labText(layout: LabLayout, spheres: LabSpheres) {
 /** Sizes the lab to `root` (three cells in a row, at most MAX_WIDTH wide and fitting the window's height). */
 function fitLab(root: HTMLElement, view: GlView, spheres: LabSpheres, layout: LabLayout): () => void {
   const resize = () => {
-    const width = Math.min(root.clientWidth || MAX_WIDTH, MAX_WIDTH, 3 * (innerHeight - 110));
+    // The content box's width: an embed pads the figure's root (pad=).
+    const cs = getComputedStyle(root);
+    const inner = root.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight);
+    const width = Math.min(inner || MAX_WIDTH, MAX_WIDTH, 3 * (innerHeight - 110));
     const next = Math.max(60, Math.floor(width / 3));
     if (next === spheres.cell) return;
     spheres.cell = next;

@@ -20,7 +20,7 @@ import {
 } from './figure5-traces.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
 import { hasWebGL } from '../ui/webgl.ts';
-import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
+import { keepRestorable, loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import { plotShell } from './plot-shell.ts';
 import {
   computeSurface,
@@ -247,6 +247,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
   });
   widths.observe(ui.gd);
   const stopHover = followHover(ui, store, drawing, () => runner.request());
+  const stopKeep = keepRestorable(ui.gd);
   ui.toggle.addEventListener('click', () => {
     store.set({ view: store.get().view === 'surface' ? 'heatmap' : 'surface' });
   });
@@ -263,6 +264,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       widths.disconnect();
       runner.dispose();
       stopHover();
+      stopKeep();
       drawing.purge();
       ui.figure.remove();
     },

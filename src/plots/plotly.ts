@@ -1,7 +1,8 @@
 /**
  * Plotly for the plots, loaded lazily so the spheres draw first: the site's one Plotly (plotly-bundle.ts:
  * scatter, heatmap, contour), with the 3-D surface registered into it only when Figure 5 draws one. Also
- * one shared configuration and the freeing of a graph div's WebGL contexts.
+ * one shared configuration, the freeing of a graph div's WebGL contexts, and keeping them restorable after a
+ * loss.
  */
 import type { PlotlyStatic } from 'plotly.js/lib/core';
 
@@ -65,15 +66,48 @@ export function plotColors(el: HTMLElement): PlotColors {
   return { text, grid: 'rgba(128, 128, 128, 0.35)' };
 }
 
+/** The part of a Plotly 3-D scene (gd._fullLayout.scene._scene) that its recovery from a lost context reads. */
+interface GlScene {
+  glplot: { contextLost?: boolean; gl?: { isContextLost(): boolean } } | null;
+  initializeGLPlot(): boolean;
+}
+
+/** The 3-D scenes Plotly has drawn in a graph div. */
+function glScenes(gd: HTMLElement): GlScene[] {
+  const full = (gd as { _fullLayout?: Record<string, { _scene?: GlScene } | undefined> })._fullLayout;
+  const ids = (full?._subplots as { gl3d?: string[] } | undefined)?.gl3d ?? [];
+  return ids.flatMap((id) => full?.[id]?._scene ?? []);
+}
+
 /**
  * Purges a graph div and frees the WebGL contexts of its canvases at once (Plotly leaves them to the
- * garbage collector, and a browser keeps only about 16 alive).
+ * garbage collector, and a browser keeps only about 16 alive). A 3-D scene whose context is lost has a
+ * recovery pending, which polls scene.glplot.gl every frame and throws once purge has set glplot to null:
+ * such a scene is left a stand-in that ends the poll on its next frame without drawing (Plotly's
+ * scene.plot returns at once on a plot whose context was lost).
  */
 export function purgePlot(Plotly: PlotlyStatic, gd: HTMLElement): void {
   const canvases = [...gd.querySelectorAll('canvas')];
+  const recovering = glScenes(gd).filter((s) => s.glplot?.contextLost === true);
   Plotly.purge(gd);
+  for (const scene of recovering) {
+    scene.glplot = { contextLost: true, gl: { isContextLost: () => false } };
+    scene.initializeGLPlot = () => true;
+  }
   for (const c of canvases) {
     const gl = c.getContext('webgl') ?? c.getContext('webgl2');
-    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+    if (gl && !gl.isContextLost()) gl.getExtension('WEBGL_lose_context')?.loseContext();
   }
+}
+
+/**
+ * Keeps a graph div's WebGL plots restorable: a browser gives a lost context back only if the loss's
+ * event was cancelled, which Plotly's 3-D scene does not do (it would wait forever for a context that
+ * never returns). With the event cancelled, Plotly redraws the scene by itself, pixel for pixel, once
+ * the context is back. Returns the function that stops listening.
+ */
+export function keepRestorable(gd: HTMLElement): () => void {
+  const lost = (e: Event) => e.preventDefault();
+  gd.addEventListener('webglcontextlost', lost, true);
+  return () => gd.removeEventListener('webglcontextlost', lost, true);
 }

@@ -1,5 +1,5 @@
 /** What every three.js figure shares: one renderer on one canvas, drawn on demand, and its dispose. */
-import type { BufferGeometry, Material, WebGLRenderer } from 'three';
+import { Color, type BufferGeometry, type Material, type WebGLRenderer } from 'three';
 import type { FigureView } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
@@ -50,7 +50,18 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
   const request = () => {
     if (!disposed) frame.request();
   };
-  canvas.addEventListener('webglcontextrestored', request);
+  // A restored context gets a new three.js background, cleared to black: the figure's colour is kept.
+  const clear = { color: new Color(), alpha: 1 };
+  const lost = () => {
+    renderer.getClearColor(clear.color);
+    clear.alpha = renderer.getClearAlpha();
+  };
+  const restored = () => {
+    renderer.setClearColor(clear.color, clear.alpha);
+    request();
+  };
+  canvas.addEventListener('webglcontextlost', lost);
+  canvas.addEventListener('webglcontextrestored', restored);
   const view: GlView = {
     canvas,
     renderer,
@@ -64,7 +75,8 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
       if (disposed) return;
       disposed = true;
       frame.cancel();
-      canvas.removeEventListener('webglcontextrestored', request);
+      canvas.removeEventListener('webglcontextlost', lost);
+      canvas.removeEventListener('webglcontextrestored', restored);
       for (const fn of cleanups) fn();
       for (const g of o.resources.geometries) g.dispose();
       for (const m of o.resources.materials) m.dispose();

@@ -1,7 +1,7 @@
 /**
- * Figure 5 and the tables under stress: a strict Content-Security-Policy, a browser without WebGL, and
- * the sphere lab's hover marked on the surface (200 control changes: article-changes.soak.test.ts). No
- * console errors anywhere.
+ * Figure 5 and the tables under stress: a strict Content-Security-Policy, a browser without WebGL, the
+ * sphere lab's hover marked on the surface, and a lost WebGL context restored (200 control changes:
+ * article-changes.soak.test.ts). No console errors anywhere.
  */
 import type { Page } from 'playwright-core';
 import { describe, expect, inject } from 'vitest';
@@ -98,5 +98,118 @@ describe('on the article', () => {
     expect(marker?.y).toBeCloseTo(Number(shown?.[2]), 1);
     await page.mouse.move(box.x + 2, box.y - 20);
     await markerShown(false);
+  });
+});
+
+/** Loses the WebGL context of Figure 5's 3-D surface (WEBGL_lose_context); resolves once it is lost. */
+function loseSurface(page: Page): Promise<void> {
+  return page.evaluate(async () => {
+    const canvas = document.querySelector<HTMLCanvasElement>('.figure5 canvas');
+    const gl = canvas && (canvas.getContext('webgl') ?? canvas.getContext('webgl2'));
+    const ext = gl?.getExtension('WEBGL_lose_context');
+    if (!canvas || !ext) throw new Error('no surface canvas or WEBGL_lose_context');
+    (window as unknown as { __lost: WEBGL_lose_context }).__lost = ext;
+    const lost = new Promise((r) => canvas.addEventListener('webglcontextlost', r, { once: true }));
+    ext.loseContext();
+    await lost;
+    // Restoring is allowed only once the lost event has finished dispatching.
+    await new Promise((r) => setTimeout(r, 0));
+  });
+}
+
+/** Restores the context loseSurface lost; throws if the browser refuses (the loss was not restorable). */
+function restoreSurface(page: Page): Promise<void> {
+  return page.evaluate(async () => {
+    const ext = (window as unknown as { __lost?: WEBGL_lose_context }).__lost;
+    if (!ext) throw new Error('no lost surface');
+    const canvas = document.querySelector<HTMLCanvasElement>('.figure5 canvas');
+    const restored = new Promise((r) => canvas?.addEventListener('webglcontextrestored', r, { once: true }));
+    ext.restoreContext();
+    const refused = new Promise((_, no) => setTimeout(() => no(new Error('context not restored')), 10_000));
+    await Promise.race([restored, refused]);
+  });
+}
+
+/** Figure 5's data-revision (one more per finished draw). */
+const revision = (page: Page) =>
+  page.evaluate(() => Number(document.querySelector<HTMLElement>('.figure5')?.dataset.revision ?? 0));
+
+/** Waits until Figure 5 has drawn past revision `after`. */
+function drawnPast(page: Page, after: number): Promise<unknown> {
+  return page.waitForFunction(
+    (n) => Number(document.querySelector<HTMLElement>('.figure5')?.dataset.revision) > n,
+    after,
+    { timeout: 60_000 },
+  );
+}
+
+/** A screenshot of Figure 5's plot once it stopped changing (two shots in a row alike). */
+async function settledShot(page: Page): Promise<Buffer> {
+  const plot = page.locator('.figure5 .js-plotly-plot');
+  let last = await plot.screenshot();
+  for (;;) {
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const next = await plot.screenshot();
+    if (next.equals(last)) return next;
+    last = next;
+  }
+}
+
+describe('Figure 5 after a lost WebGL context', () => {
+  it('fig=surface is restorable and redraws the same pixels', async ({ page }) => {
+    await openFigure(page, inject('baseUrl'), 'fig=surface');
+    const before = await settledShot(page);
+    await loseSurface(page);
+    expect((await settledShot(page)).equals(before)).toBe(false);
+    await restoreSurface(page);
+    // Plotly redraws the scene itself: data-revision counts the figure's own draws only.
+    await expect.poll(async () => (await settledShot(page)).equals(before), { timeout: 60_000 }).toBe(true);
+    expect((await figure5(page)).types[0]).toBe('surface');
+  });
+
+  it('fig=surface toggles to the heatmap while lost and back, with no error', async ({ page }) => {
+    await openFigure(page, inject('baseUrl'), 'fig=surface');
+    await loseSurface(page);
+    let rev = await revision(page);
+    await page.click('.figure5 .plot-toggle');
+    await drawnPast(page, rev);
+    expect((await figure5(page)).types[0]).toBe('heatmap');
+    expect(await page.locator('.figure5 canvas').count()).toBe(0);
+    // Plotly's recovery of the lost scene polls it every frame: give it frames to throw in.
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 500)));
+    rev = await revision(page);
+    await page.click('.figure5 .plot-toggle');
+    await drawnPast(page, rev);
+    expect((await figure5(page)).types[0]).toBe('surface');
+    // The purged scene's context coming back after all draws nothing and throws nothing.
+    await page.evaluate(() => (window as unknown as { __lost: WEBGL_lose_context }).__lost.restoreContext());
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 500)));
+    expect(await page.locator('.figure5 canvas').count()).toBe(1);
+    expect(await page.locator('.figure5 .figure-message').count()).toBe(0);
+  });
+
+  it('on the article it follows a change of r made while lost once restored, and after', async ({ page }) => {
+    await page.goto(new URL('index.html', inject('baseUrl')).href);
+    await page.locator('[data-figure="surface"]').scrollIntoViewIfNeeded();
+    await drawnPast(page, 0);
+    const r = page.getByRole('spinbutton', { name: 'r (R.E exponent) value' });
+    const original = await r.inputValue();
+    const setR = async (value: string) => {
+      const rev = await revision(page);
+      await r.fill(value);
+      await drawnPast(page, rev);
+    };
+    const atOriginal = await settledShot(page);
+    await setR('40');
+    const at40 = await settledShot(page);
+    expect(at40.equals(atOriginal)).toBe(false);
+    await setR(original);
+    await loseSurface(page);
+    await setR('40');
+    await restoreSurface(page);
+    await expect.poll(async () => (await settledShot(page)).equals(at40), { timeout: 60_000 }).toBe(true);
+    await setR(original);
+    expect((await settledShot(page)).equals(atOriginal)).toBe(true);
+    expect(await page.locator('.figure5 .figure-message').count()).toBe(0);
   });
 });

@@ -1,5 +1,5 @@
 /**
- * The three.js figures under stress: a redraw after a lost WebGL context is restored, their CPU drawing
+ * The three.js figures under stress: the same pixels after a lost WebGL context is restored, their CPU drawing
  * without WebGL, and garbled URL parameters clamped or defaulted with a visible note (200 parameter
  * changes: gpu-memory.soak.test.ts).
  */
@@ -11,10 +11,10 @@ import { it } from '../support/page.ts';
 import { pixelNormal, readCanvas } from '../support/pixels.ts';
 import { compare } from '../support/sphere-reference.ts';
 
-/** Loses the page's WebGL context, restores it, and returns how many frames figure `name` drew since. */
-function loseAndRestore(page: Page, name: 'sphere' | 'lab'): Promise<number> {
+/** Loses the embedded figure's WebGL context, restores it, and returns how many frames figure `name` drew since. */
+function loseAndRestore(page: Page, name: string): Promise<number> {
   return page.evaluate(async (fig) => {
-    const canvas = document.querySelector('canvas');
+    const canvas = document.querySelector<HTMLCanvasElement>('#figure canvas');
     const ext = canvas?.getContext('webgl2')?.getExtension('WEBGL_lose_context');
     const hook = window.__renhDebug?.[fig];
     if (!canvas || !ext || !hook) throw new Error('no canvas, extension or hook');
@@ -55,11 +55,19 @@ describe('WebGL context loss', () => {
     expect(good / inside).toBeGreaterThanOrEqual(0.99);
   });
 
-  it('the lab redraws after the context is restored', async ({ page }) => {
-    await openFigure(page, inject('baseUrl'), 'fig=lab');
-    const drawn = await loseAndRestore(page, 'lab');
-    expect(drawn).toBeGreaterThan(0);
-  });
+  it.for(['lab', 'grid', 'quadrics', 'normal'])(
+    'fig=%s redraws the same pixels after the context is restored',
+    async (fig, { page }) => {
+      await openFigure(page, inject('baseUrl'), `fig=${fig}`);
+      const canvas = page.locator('#figure canvas');
+      const before = await canvas.screenshot();
+      const drawn = await loseAndRestore(page, fig);
+      expect(drawn).toBeGreaterThan(0);
+      // Figure 4 clears to the page's colour, which three.js forgets on restoring a context.
+      expect((await canvas.screenshot()).equals(before)).toBe(true);
+      expect(await page.locator('#figure .figure-message').count()).toBe(0);
+    },
+  );
 });
 
 describe('garbled URL parameters', () => {

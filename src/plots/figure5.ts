@@ -22,7 +22,7 @@ import { createRedrawRunner } from './redraw-runner.ts';
 import { hasWebGL } from '../ui/webgl.ts';
 // Plotly's WebGL scene draws on the next animation frame, after Plotly.react resolves (none comes off screen).
 import { nextFrame } from '../ui/next-frame.ts';
-import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
+import { keepRestorable, loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import { compactLayout, compactTraces } from './plot-layout.ts';
 import { isCompact, plotShell } from './plot-shell.ts';
 import {
@@ -253,6 +253,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
   });
   widths.observe(ui.gd);
   const stopHover = followHover(ui, store, drawing, () => runner.request());
+  const stopKeep = keepRestorable(ui.gd);
   ui.toggle.addEventListener('click', () => {
     store.set({ view: store.get().view === 'surface' ? 'heatmap' : 'surface' });
   });
@@ -269,6 +270,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       widths.disconnect();
       runner.dispose();
       stopHover();
+      stopKeep();
       drawing.purge();
       ui.figure.remove();
     },

@@ -6,7 +6,7 @@
  */
 import { cosDeg, DEG, sinDeg } from './angles.ts';
 import { lobeWidth } from './hemisphere.ts';
-import { surfaceGrid, type ErrorSurface } from './pixel-error.ts';
+import { errorSurface, surfaceGrid, type ErrorSurface } from './pixel-error.ts';
 import type { MaxError } from './maxima.ts';
 import { maxPixelError } from './maxima.ts';
 import { bisectWhere } from './minimise.ts';
@@ -137,11 +137,12 @@ function yAt(s: Scene, phiDeg: number, thetaDeg: number): number {
  * Figure 5's Y for an eye and light at finite distances, on errorSurface's grid and layout
  * (z[j·nPhi + i] at (phiDeg[i], thetaDeg[j]), φ, θ evenly over [0°, 180°], the normals facing +z).
  * Samples the eye cannot see (E·N < 0, i.e. N_z < 1/d) are 0; see the module comment for the silhouette.
- * At eyeDist = lightDist = Infinity it equals errorSurface. Rows θ and 180° − θ are computed once (Y is
+ * At eyeDist = lightDist = Infinity it is errorSurface. Rows θ and 180° − θ are computed once (Y is
  * even in N_y). Pass `out` to reuse its arrays. Throws a RangeError for bad options.
  */
 export function errorSurfaceFinite(options: FiniteSurfaceOptions, out?: ErrorSurface): ErrorSurface {
   const s = sceneOf(options);
+  if (s.eyeInf && s.lightInf) return errorSurface(options, out);
   const { nPhi, nTheta } = options;
   const { phiDeg, thetaDeg, z, cosPhi, sinPhi } = surfaceGrid(nPhi, nTheta, out);
   const half = nTheta >> 1;

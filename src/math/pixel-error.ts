@@ -96,31 +96,38 @@ export function surfaceGrid(
   return { phiDeg, thetaDeg, z, cosPhi, sinPhi };
 }
 
-/** One row of Figure 5's surface, θ fixed (sin θ = st), written at `row` and at its mirror row. */
+/** What every row shares: the light's x and z, the R.E exponent and the cut-off. */
+interface RowScene {
+  lx: number;
+  lz: number;
+  r: number;
+  cutoff: boolean;
+}
+
+/**
+ * One row of Figure 5's surface, θ fixed (sin θ = st), written at `row` and at its mirror row. N·H =
+ * sin θ·cos(φ − φ_H) factors, so (N·H)^n = (sin θ)^n·cos^n(φ − φ_H) is the row's stN times the column's
+ * cosN[i]: one power per sample, for R·E.
+ */
 function errorRow(
   z: Float32Array,
   row: number,
   mirror: number,
   st: number,
-  cosPhi: Float64Array,
-  sinPhi: Float64Array,
-  lx: number,
-  lz: number,
-  hx: number,
-  hz: number,
-  r: number,
-  n: number,
-  cutoff: boolean,
+  stN: number,
+  grid: { cosPhi: Float64Array; sinPhi: Float64Array; cosN: Float64Array },
+  s: RowScene,
 ): void {
+  const { cosPhi, sinPhi, cosN } = grid;
+  const { lx, lz, r, cutoff } = s;
   for (let i = 0; i < cosPhi.length; i++) {
     const nx = -st * (cosPhi[i] as number),
       nz = st * (sinPhi[i] as number);
     const nl = nx * lx + nz * lz;
-    // pixelError, inlined: R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], and N·H = N·[hx, 0, hz],
-    // each clamped to 1 where it is formed (a rounding to 1 + ε, raised to a huge exponent, would overflow).
-    const re = Math.min(1, 2 * nz * nl - lz),
-      nh = Math.min(1, nx * hx + nz * hz);
-    const y = cutoff && nl <= 0 ? 0 : 255 * (clampedPow(re, r) - clampedPow(nh, n));
+    // R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1 where it is formed (a rounding to
+    // 1 + ε, raised to a huge exponent, would overflow).
+    const re = Math.min(1, 2 * nz * nl - lz);
+    const y = cutoff && nl <= 0 ? 0 : 255 * (clampedPow(re, r) - stN * (cosN[i] as number));
     z[row + i] = y;
     z[mirror + i] = y;
   }
@@ -140,10 +147,17 @@ export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): Error
     lz = cosDeg(leDeg),
     hx = 0 - sinDeg(leDeg / 2),
     hz = cosDeg(leDeg / 2);
+  // cos^n(φ − φ_H) per column, cos(φ − φ_H) = N·H / sin θ clamped to 1 as N·H is.
+  const cosN = new Float64Array(nPhi);
+  for (let i = 0; i < nPhi; i++) {
+    cosN[i] = clampedPow(Math.min(1, -(cosPhi[i] as number) * hx + (sinPhi[i] as number) * hz), n);
+  }
+  const grid = { cosPhi, sinPhi, cosN },
+    scene = { lx, lz, r, cutoff };
   const half = nTheta >> 1;
   for (let j = 0; j < nTheta - half; j++) {
     const st = sinDeg(thetaDeg[j] as number);
-    errorRow(z, j * nPhi, (nTheta - 1 - j) * nPhi, st, cosPhi, sinPhi, lx, lz, hx, hz, r, n, cutoff);
+    errorRow(z, j * nPhi, (nTheta - 1 - j) * nPhi, st, clampedPow(st, n), grid, scene);
   }
   return { phiDeg, thetaDeg, z };
 }

@@ -1,0 +1,150 @@
+/**
+ * The math module as it was before it was made fast enough for a slider, kept as the reference the
+ * faster implementations are tested against (tests/math/fast-vs-reference.test.ts) and benchmarked
+ * beside (tests/bench/math.ts). Not part of the package.
+ *
+ * The f of eq. 4 that makes (N·H)^{fr} closest to (R·E)^r over all normals, for the largest |Y| ('max',
+ * Table 3's measure: the crossing of the meridian and coplanar extremes, found by bisection) or the
+ * solid-angle RMS of Y ('rms'); the r → ∞ limit f = 4cos([L,E]/2); Table 3's 90° column in closed form.
+ * Derivations in src/math/NOTES.md ("The best factor").
+ */
+import { cosDeg } from '../../../src/math/angles.ts';
+import { yCoplanar } from './pixel-error.ts';
+import { maxPixelError, nuFromS, type MaxError } from '../../../src/math/maxima.ts';
+import { argmaxAngle, bisectWhere, minimise1D } from '../../../src/math/minimise.ts';
+import { rmsNodes, rmsOnNodes } from './rms-quadrature.ts';
+import { blinnExponentOf, exponent, inRange, sampledExponents } from '../../../src/math/validate.ts';
+
+/** The range of f searched by `bestFactor` up to [L,E] = 172°: [1/16, 16] (past it, see factorRange). */
+export const F_RANGE: readonly [number, number] = [1 / 16, 16];
+
+/**
+ * The f searched at [L,E]: F_RANGE, its lower end lowered to cos([L,E]/2)/4 — a quarter of the large-r
+ * optimum 4cos([L,E]/2), which finite r only raises — once that falls below 1/16 (past ≈ 172°).
+ * [L,E] = 180° keeps F_RANGE: every f leaves the error 255 there.
+ */
+export function factorRange(leDeg: number): [number, number] {
+  inRange('le', leDeg, 0, 180);
+  const quarter = cosDeg(leDeg / 2) / 4;
+  return [leDeg < 180 ? Math.min(F_RANGE[0], quarter) : F_RANGE[0], F_RANGE[1]];
+}
+
+/** The best f, the error it leaves, and the interval of f attaining that error (fLow = f; fHigh = f unless flat). */
+export interface BestFactor {
+  f: number;
+  error: number;
+  fLow: number;
+  fHigh: number;
+}
+
+/**
+ * The RMS of Figure 5's Y over the hemisphere of normals, √(∫ Y² dΩ / 2π), dΩ = sin θ dθ dφ,
+ * no N·L cut-off. [L,E] = 180° uses H's limit [−1, 0, 0]. Every panel edge lies on a kink of Y² (where
+ * R·E or N·H is clamped) and the panels follow the lobe's width, so the relative accuracy is 1e-6 or better
+ * for every r ≥ 1 (tested against the exact 1-D integral at [L,E] = 0° and adaptive quadrature elsewhere).
+ * Throws a RangeError for [L,E] outside [0°, 180°], a bad r or f, or r or f·r above 1e8.
+ */
+export function rmsPixelError(leDeg: number, r: number, f = 4): number {
+  inRange('le', leDeg, 0, 180);
+  const n = sampledExponents(r, f);
+  return rmsOnNodes(rmsNodes(leDeg, r, n), n);
+}
+
+/** |maxPixelError| as a function of f (inputs already checked). */
+function maxAbs(leDeg: number, r: number, f: number): number {
+  return Math.abs(maxPixelError(leDeg, r, f).value);
+}
+
+/** The crossing of u and v: the least f in [lo, hi] where maxPixelError's extreme is positive (bisection). */
+function crossing(leDeg: number, r: number, lo: number, hi: number): number {
+  if (maxPixelError(leDeg, r, lo).value >= 0) return lo;
+  if (maxPixelError(leDeg, r, hi).value < 0) return hi;
+  return bisectWhere((f) => maxPixelError(leDeg, r, f).value >= 0, lo, hi, 1e-12 * hi)[1];
+}
+
+/**
+ * The largest f in [lo, hi] whose |maxPixelError| is within 1e-7 (relative) of `level`, by bisection; the
+ * tolerance absorbs maxPixelError's own rounding on the plateau (about 1e-9 relative).
+ */
+function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: number): number {
+  const cap = level * (1 + 1e-7) + 1e-12;
+  if (maxAbs(leDeg, r, hi) <= cap) return hi;
+  return bisectWhere((f) => maxAbs(leDeg, r, f) > cap, lo, hi, 1e-12 * hi)[0];
+}
+
+/** The 'max' metric: the crossing of u and v, and the plateau of minimisers that may follow it. */
+function bestForMax(leDeg: number, r: number): BestFactor {
+  const [lo, hi] = factorRange(leDeg);
+  const fc = crossing(leDeg, r, lo, hi);
+  // Just below the crossing v dominates, just above u: take the better side.
+  const below = Math.max(lo, fc * (1 - 1e-12));
+  const fBest = maxAbs(leDeg, r, below) < maxAbs(leDeg, r, fc) ? below : fc;
+  const error = maxAbs(leDeg, r, fBest);
+  return { f: fBest, error, fLow: fBest, fHigh: plateauEnd(leDeg, r, fBest, hi, error) };
+}
+
+/** The 'rms' metric: scan and golden section in log f over factorRange, on one rule fine enough for f = 16. */
+function bestForRms(leDeg: number, r: number): BestFactor {
+  const nodes = rmsNodes(leDeg, r, F_RANGE[1] * r);
+  const g = (lf: number) => rmsOnNodes(nodes, Math.exp(lf) * r);
+  const [lo, hi] = factorRange(leDeg).map(Math.log) as [number, number];
+  // 16 scan points over F_RANGE's factor of 256, as many per octave over a wider range.
+  const lf = minimise1D(g, lo, hi, Math.ceil((16 * (hi - lo)) / Math.log(256)), 1e-6);
+  const f = Math.exp(lf);
+  return { f, error: g(lf), fLow: f, fHigh: f };
+}
+
+/**
+ * The f in factorRange([L,E]) minimising the largest |Y| over all normals ('max', Table 3's measure) or the
+ * solid-angle RMS of Y ('rms'), and that error; the smallest minimiser in that range when several f tie
+ * (for small r near 180° a plateau of minimisers may reach below it). r = 0 makes
+ * Y ≡ 0 for every f (f = 1/16, fHigh = 16, error 0); so does [L,E] = 180° for 'max', with error 255.
+ * Throws a RangeError for [L,E] outside [0°, 180°], a bad r, or an unknown metric.
+ */
+export function bestFactor(leDeg: number, r: number, metric: 'max' | 'rms' = 'max'): BestFactor {
+  inRange('le', leDeg, 0, 180);
+  exponent('r', r);
+  if (metric !== 'max' && metric !== 'rms') {
+    throw new RangeError(`metric must be 'max' or 'rms', got ${String(metric)}`);
+  }
+  if (metric === 'rms') sampledExponents(r, F_RANGE[1]);
+  if (r === 0) return { f: F_RANGE[0], error: 0, fLow: F_RANGE[0], fHigh: F_RANGE[1] };
+  return metric === 'max' ? bestForMax(leDeg, r) : bestForRms(leDeg, r);
+}
+
+/**
+ * The r → ∞ limit of bestFactor(leDeg, r, 'max') (derivation in the module comment): f = 4cos([L,E]/2),
+ * with the error 255·m^{m/(1−m)}(1 − m), m = cos([L,E]/2) (0 at [L,E] = 0°, 255 at 180°). It describes
+ * finite r once the meridian lobe is narrow, r·cos²([L,E]/2) ≫ 1 (within 0.01 in f at r = 1000 up to 150°).
+ */
+export function bestFactorLimit(leDeg: number): { f: number; error: number } {
+  inRange('le', leDeg, 0, 180);
+  const m = cosDeg(leDeg / 2);
+  if (m >= 1) return { f: 4, error: 0 };
+  if (m <= 0) return { f: 0, error: 255 };
+  return { f: 4 * m, error: 255 * Math.pow(m, m / (1 - m)) * (1 - m) };
+}
+
+/**
+ * Table 3 at [L,E] = 90° in closed form on the meridian, Y⁺ = 255(t − t^{f/2}) with t = p^{2r}, maximal at
+ * t* = (2/f)^{1/(f/2 − 1)} (NOTES.md); the coplanar minimum numerically. Returns what maxPixelError(90, r, f)
+ * does: the signed extreme of larger magnitude (the positive one on a tie) and its (φ, θ), θ ≤ 90°.
+ */
+export function maxPixelError90(r: number, f = 4): MaxError {
+  exponent('r', r);
+  const n = blinnExponentOf(r, f);
+  if (r === 0) return { value: 0, phiDeg: 45, thetaDeg: 90 };
+  let up = 0,
+    sUp = 0;
+  if (f > 2) {
+    const t = Math.pow(2 / f, 1 / (f / 2 - 1));
+    up = 255 * t * (1 - 2 / f);
+    // cos^{2r} ν = t: sin²(ν/2) = (1 − t^{1/(2r)})/2, kept exact for large r.
+    sUp = -Math.expm1(Math.log(t) / (2 * r)) / 2;
+  }
+  const lower = (p: number, s: number) => yCoplanar(p, s, r, n);
+  const at = argmaxAngle((p, s) => -lower(p, s), Math.max(n, r, 1));
+  const lo = lower(at.p, at.s);
+  if (up >= -lo) return { value: up, phiDeg: 45, thetaDeg: 90 - nuFromS(sUp) };
+  return { value: lo, phiDeg: 45 + nuFromS(at.s), thetaDeg: 90 };
+}

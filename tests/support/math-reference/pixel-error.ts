@@ -1,0 +1,174 @@
+/**
+ * The math module as it was before it was made fast enough for a slider, kept as the reference the
+ * faster implementations are tested against (tests/math/fast-vs-reference.test.ts) and benchmarked
+ * beside (tests/bench/math.ts). Not part of the package.
+ *
+ * Pixel errors on the paper's 0..255 scale: eq. 6 for coplanar L, N, E (Table 2), and Figure 5's signed
+ * error Y = 255((R·E)^r − (N·H)^{fr}) over the normals of the paper's frame, with its surface and statistics.
+ */
+import { cosDeg, DEG, sinDeg } from '../../../src/math/angles.ts';
+import { clampedPow } from '../../../src/math/models.ts';
+import { blinnExponentOf, exponent, finite, inRange, integerInRange } from '../../../src/math/validate.ts';
+
+/** (1 − d)^e as exp(e·log1p(−d)): exact where 1 − d rounds (near the highlight); 0 for d ≥ 1 (1 if e = 0). */
+export function powOneMinus(d: number, e: number): number {
+  return d <= 0 ? 1 : d < 1 ? Math.exp(e * Math.log1p(-d)) : e === 0 ? 1 : 0;
+}
+
+/** sin²ν at the angle ν from H given as p = cos ν and s = sin²(ν/2), from whichever keeps its precision. */
+export function sinSquared(p: number, s: number): number {
+  return s < 0.25 ? 4 * s * (1 - s) : (1 - p) * (1 + p);
+}
+
+/** p^n = cos^n ν, from whichever of p and s keeps its precision. */
+export function cosPow(p: number, s: number, n: number): number {
+  return s < 0.25 ? powOneMinus(2 * s, n) : clampedPow(p, n);
+}
+
+/**
+ * Y⁻ = 255((cos 2ν)^r − cos^n ν): Figure 5's Y for the coplanar normal at ν from H (N·H = p = cos ν,
+ * s = sin²(ν/2)), where R·E = 2p² − 1 = 1 − 2sin²ν (eq. 3), both clamped at 0; the negated eq. 6 with
+ * n = fr. Exact for any exponent (no dot product rounds to 1 + ε). Unchecked (an inner-loop kernel).
+ */
+export function yCoplanar(p: number, s: number, r: number, n: number): number {
+  return 255 * (powOneMinus(2 * sinSquared(p, s), r) - cosPow(p, s, n));
+}
+
+/** Eq. 6 / Table 2: 255(cos^{fr} ν − cos^r ρ) with ν = ρ/2 (coplanar L, N, E), cos ρ clamped at 0. */
+export function coplanarPixelError(rhoDeg: number, r: number, f = 4): number {
+  inRange('rho', rhoDeg, 0, 180);
+  exponent('r', r);
+  const n = blinnExponentOf(r, f);
+  const s = Math.sin((rhoDeg * DEG) / 4) ** 2;
+  return 0 - yCoplanar(Math.cos((rhoDeg * DEG) / 2), s, r, n); // 0 − y: never −0
+}
+
+/** Options of the error surface: [L,E] in degrees, r, f, grid size, and the optional N·L ≤ 0 cut-off. */
+export interface SurfaceOptions {
+  leDeg: number;
+  r: number;
+  f?: number;
+  nPhi: number;
+  nTheta: number;
+  cutoff?: boolean;
+}
+
+/** Figure 5's grid: φ and θ run evenly over [0°, 180°]; z[j·nPhi + i] is Y at (phiDeg[i], thetaDeg[j]). */
+export interface ErrorSurface {
+  phiDeg: Float64Array;
+  thetaDeg: Float64Array;
+  z: Float32Array;
+}
+
+/** Checks the surface options, returning them with defaults filled in. */
+function surfaceOptions(o: SurfaceOptions): Required<SurfaceOptions> & { n: number } {
+  return {
+    leDeg: inRange('le', o.leDeg, 0, 180),
+    r: exponent('r', o.r),
+    f: exponent('f', o.f ?? 4),
+    n: blinnExponentOf(o.r, o.f ?? 4),
+    nPhi: integerInRange('nPhi', o.nPhi, 2, 1 << 14),
+    nTheta: integerInRange('nTheta', o.nTheta, 2, 1 << 14),
+    cutoff: o.cutoff ?? false,
+  };
+}
+
+/** `count` angles evenly from 0° to 180° inclusive, into `out` when it has that length. */
+function evenAngles(count: number, out?: Float64Array): Float64Array {
+  const a = out?.length === count ? out : new Float64Array(count);
+  for (let i = 0; i < count; i++) a[i] = (180 * i) / (count - 1);
+  return a;
+}
+
+/** Figure 5's grid for nPhi × nTheta samples (reusing `out`'s arrays when they fit), with cos φ and sin φ per column. */
+export function surfaceGrid(
+  nPhi: number,
+  nTheta: number,
+  out?: ErrorSurface,
+): ErrorSurface & { cosPhi: Float64Array; sinPhi: Float64Array } {
+  integerInRange('nPhi', nPhi, 2, 1 << 14);
+  integerInRange('nTheta', nTheta, 2, 1 << 14);
+  const phiDeg = evenAngles(nPhi, out?.phiDeg),
+    thetaDeg = evenAngles(nTheta, out?.thetaDeg);
+  const z = out?.z.length === nPhi * nTheta ? out.z : new Float32Array(nPhi * nTheta);
+  const cosPhi = new Float64Array(nPhi),
+    sinPhi = new Float64Array(nPhi);
+  for (let i = 0; i < nPhi; i++) {
+    cosPhi[i] = cosDeg(phiDeg[i] as number);
+    sinPhi[i] = sinDeg(phiDeg[i] as number);
+  }
+  return { phiDeg, thetaDeg, z, cosPhi, sinPhi };
+}
+
+/** One row of Figure 5's surface, θ fixed (sin θ = st), written at `row` and at its mirror row. */
+function errorRow(
+  z: Float32Array,
+  row: number,
+  mirror: number,
+  st: number,
+  cosPhi: Float64Array,
+  sinPhi: Float64Array,
+  lx: number,
+  lz: number,
+  hx: number,
+  hz: number,
+  r: number,
+  n: number,
+  cutoff: boolean,
+): void {
+  for (let i = 0; i < cosPhi.length; i++) {
+    const nx = -st * (cosPhi[i] as number),
+      nz = st * (sinPhi[i] as number);
+    const nl = nx * lx + nz * lz;
+    // pixelError, inlined: R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], and N·H = N·[hx, 0, hz],
+    // each clamped to 1 where it is formed (a rounding to 1 + ε, raised to a huge exponent, would overflow).
+    const re = Math.min(1, 2 * nz * nl - lz),
+      nh = Math.min(1, nx * hx + nz * hz);
+    const y = cutoff && nl <= 0 ? 0 : 255 * (clampedPow(re, r) - clampedPow(nh, n));
+    z[row + i] = y;
+    z[mirror + i] = y;
+  }
+}
+
+/**
+ * Figure 5: Y = 255((R·E)^r − (N·H)^{fr}) on an nPhi × nTheta grid of the paper's frame, no N·L cut-off
+ * unless asked. [L,E] = 180° uses the limit H = [−1, 0, 0]. Y is even in cos θ (it depends on N only
+ * through N·L and N·E), so rows θ and 180° − θ are computed once. Pass `out` to reuse its arrays.
+ */
+export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): ErrorSurface {
+  const { leDeg, r, n, nPhi, nTheta, cutoff } = surfaceOptions(options);
+  const { phiDeg, thetaDeg, z, cosPhi, sinPhi } = surfaceGrid(nPhi, nTheta, out);
+  // L = [−sin a, 0, cos a] and N·H = N·(L+E)/|L+E| with (L+E)/|L+E| = [−sin(a/2), 0, cos(a/2)], exact up
+  // to a = 180° (and exact at 0°, 90°, 180°: at 180° N·L = −N_z must not round above 0 on the border).
+  const lx = 0 - sinDeg(leDeg),
+    lz = cosDeg(leDeg),
+    hx = 0 - sinDeg(leDeg / 2),
+    hz = cosDeg(leDeg / 2);
+  const half = nTheta >> 1;
+  for (let j = 0; j < nTheta - half; j++) {
+    const st = sinDeg(thetaDeg[j] as number);
+    errorRow(z, j * nPhi, (nTheta - 1 - j) * nPhi, st, cosPhi, sinPhi, lx, lz, hx, hz, r, n, cutoff);
+  }
+  return { phiDeg, thetaDeg, z };
+}
+
+/** The paper's last section: mean and standard deviation of a surface's samples (and their range). */
+export function surfaceStats(z: ArrayLike<number>): { mean: number; std: number; min: number; max: number } {
+  if (z.length === 0) throw new RangeError('surfaceStats needs at least one sample');
+  let sum = 0,
+    min = Infinity,
+    max = -Infinity;
+  for (let k = 0; k < z.length; k++) {
+    const v = finite('sample', z[k] as number);
+    sum += v;
+    if (v < min) min = v;
+    if (v > max) max = v;
+  }
+  const mean = sum / z.length;
+  let ss = 0;
+  for (let k = 0; k < z.length; k++) {
+    const d = (z[k] as number) - mean;
+    ss += d * d;
+  }
+  return { mean, std: Math.sqrt(ss / z.length), min, max };
+}

@@ -1,0 +1,124 @@
+/**
+ * The math module as it was before it was made fast enough for a slider, kept as the reference the
+ * faster implementations are tested against (tests/math/fast-vs-reference.test.ts) and benchmarked
+ * beside (tests/bench/math.ts). Not part of the package.
+ *
+ * The quadrature behind rmsPixelError: ∫ Y² dΩ over the paper's hemisphere of normals, with every panel
+ * edge on a kink of the integrand. Y² is smooth except where a clamp acts — R·E = 0 and N·H = 0 — so the
+ * composite Gauss–Legendre rule of hemisphere.ts, graded about H on the lobe's width, is split there: in φ
+ * at N·H = 0 (φ_H + 90°) and where the R·E = 0 curve meets the plane of L and E (φ = 45° − a/2, 135° − a/2),
+ * and, for each φ node, in θ where R·E = 0 crosses that meridian (sin²θ = cos a / (2 sin φ (N·L / sin θ))).
+ * Near each kink the panels shrink geometrically, so that fractional powers (x^r, x^n with r, n not
+ * integers) converge as fast as smooth integrands do.
+ */
+import { cosDeg, DEG, sinDeg } from '../../../src/math/angles.ts';
+import { gaussLegendre, lobeWidth, negligibleBelow } from '../../../src/math/hemisphere.ts';
+import { clampedPow } from '../../../src/math/models.ts';
+
+/** Gauss points per panel. */
+const ORDER = 12;
+/** Geometric refinement toward a kink: panels of d·RATIO^k, k = 1 … LEVELS, on each side. */
+const RATIO = 0.2;
+const LEVELS = 3;
+
+/**
+ * Sorted distinct breakpoints in [a, b]: c ± s·2^k and a + s·2^k, b − s·2^k (near [L,E] = 180° the R.E lobe
+ * hugs the horizon N_z = 0, the domain's edges, as closely as it hugs H), and each kink with panels
+ * shrinking toward it.
+ */
+function breaks(a: number, b: number, c: number, s: number, kinks: readonly number[]): number[] {
+  const pts = [a, b];
+  if (c > a && c < b) pts.push(c);
+  for (let d = s; c - d > a || c + d < b; d *= 2) pts.push(c - d, c + d);
+  for (let d = s; a + d < b; d *= 2) pts.push(a + d, b - d);
+  for (const k of kinks) {
+    if (!(k >= a && k <= b)) continue;
+    pts.push(k);
+    for (let j = 1, d = s * RATIO; j <= LEVELS; j++, d *= RATIO) pts.push(k - d, k + d);
+  }
+  const inside = pts.filter((p) => p >= a && p <= b).sort((p, q) => p - q);
+  return inside.filter((p, i) => i === 0 || p > (inside[i - 1] as number));
+}
+
+/** Nodes and weights of the composite rule on the given breakpoints, appended to xs and ws. */
+function nodes(br: readonly number[], xs: number[], ws: number[]): void {
+  const gl = gaussLegendre(ORDER);
+  for (let p = 0; p + 1 < br.length; p++) {
+    const lo = br[p] as number,
+      hi = br[p + 1] as number;
+    const mid = (lo + hi) / 2,
+      half = (hi - lo) / 2;
+    for (let k = 0; k < ORDER; k++) {
+      xs.push(mid + half * (gl.x[k] as number));
+      ws.push(half * (gl.w[k] as number));
+    }
+  }
+}
+
+/** The quadrature's nodes for one [L,E] and r: weight (dΩ and the doubling included), 255·(R·E)^r and N·H. */
+export interface RmsNodes {
+  w: Float64Array;
+  a: Float64Array;
+  nh: Float64Array;
+}
+
+/** The θ in (0, π/2) where R·E = 0 on the meridian at φ (R·E = 2 sin²θ sin φ·A − cos a), if any. */
+function reKinkTheta(lx: number, lz: number, cp: number, sp: number): number[] {
+  const q = lz / (2 * sp * (-cp * lx + sp * lz));
+  return q > 0 && q < 1 ? [Math.asin(Math.sqrt(q))] : [];
+}
+
+/**
+ * The nodes of ∫ Y² dΩ at [L,E] = leDeg for the R.E exponent r (checked by the caller), graded on the lobe
+ * width of N.H exponents up to nMax. Shared over f by bestFactor.
+ */
+export function rmsNodes(leDeg: number, r: number, nMax: number): RmsNodes {
+  const lx = 0 - sinDeg(leDeg),
+    lz = cosDeg(leDeg),
+    hx = 0 - sinDeg(leDeg / 2),
+    hz = cosDeg(leDeg / 2);
+  const w = lobeWidth(nMax, r);
+  const phiH = (90 - leDeg / 2) * DEG;
+  const phiKinks = [phiH + Math.PI / 2, (45 - leDeg / 2) * DEG, (135 - leDeg / 2) * DEG, 0, Math.PI];
+  const px: number[] = [],
+    pw: number[] = [],
+    tx: number[] = [],
+    tw: number[] = [];
+  const ws: number[] = [],
+    as: number[] = [],
+    nhs: number[] = [];
+  nodes(breaks(0, Math.PI, phiH, w, phiKinks), px, pw);
+  for (let i = 0; i < px.length; i++) {
+    const cp = Math.cos(px[i] as number),
+      sp = Math.sin(px[i] as number);
+    tx.length = 0;
+    tw.length = 0;
+    // θ ∈ [0, π/2] only: Y is even in N_y = cos θ (weights doubled); the pole θ = 0 is N·H = 0.
+    nodes(breaks(0, Math.PI / 2, Math.PI / 2, w, [0, ...reKinkTheta(lx, lz, cp, sp)]), tx, tw);
+    for (let j = 0; j < tx.length; j++) {
+      const st = Math.sin(tx[j] as number);
+      const nx = -st * cp,
+        nz = st * sp;
+      // R·E = 2(N·E)(N·L) − L·E with E = [0, 0, 1]; N·H with H = [−sin(a/2), 0, cos(a/2)], clamped to 1.
+      const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
+        nh = Math.min(1, nx * hx + nz * hz);
+      ws.push(2 * (pw[i] as number) * (tw[j] as number) * st);
+      as.push(255 * clampedPow(re, r));
+      nhs.push(nh);
+    }
+  }
+  return { w: Float64Array.from(ws), a: Float64Array.from(as), nh: Float64Array.from(nhs) };
+}
+
+/** √(∫ Y² dΩ / 2π) on the nodes for the N.H exponent n. */
+export function rmsOnNodes(q: RmsNodes, n: number): number {
+  const nhCut = negligibleBelow(n);
+  let total = 0;
+  for (let k = 0; k < q.w.length; k++) {
+    const nh = q.nh[k] as number,
+      a = q.a[k] as number;
+    const y = nh <= nhCut ? a : a - 255 * clampedPow(nh, n);
+    total += (q.w[k] as number) * y * y;
+  }
+  return Math.sqrt(total / (2 * Math.PI));
+}

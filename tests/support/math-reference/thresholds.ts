@@ -1,0 +1,55 @@
+/**
+ * The math module as it was before it was made fast enough for a slider, kept as the reference the
+ * faster implementations are tested against (tests/math/fast-vs-reference.test.ts) and benchmarked
+ * beside (tests/bench/math.ts). Not part of the package.
+ *
+ * Where an error crosses a level, for the claims of the paper's text: the exponent below which the
+ * coplanar error (eq. 6) exceeds a number of pixel levels, and the [L,E] at which the standard deviation
+ * of Figure 5's surface (the paper's last section) reaches one. Both by a scan for the first crossing,
+ * then bisection (firstCrossing): neither error need be monotone.
+ */
+import { errorSurface, surfaceStats, type ErrorSurface } from './pixel-error.ts';
+import { maxPixelError } from '../../../src/math/maxima.ts';
+import { firstCrossing } from '../../../src/math/minimise.ts';
+import { exponent, finite, inRange } from '../../../src/math/validate.ts';
+
+/**
+ * Eq. 6 / Table 2's text ("when the exponent is less than 5 … the maximum pixel error may be from 10 to
+ * greater than 60"): the smallest r in [rMin, rMax] at which the worst coplanar |error| with factor f crosses `level` (for
+ * f = 4 it falls as r grows; for other f it tends to a constant), scanned in log r. Null when the scan sees
+ * no crossing.
+ */
+export function coplanarExponentAt(level: number, f = 4, rMin = 1, rMax = 1000): number | null {
+  finite('level', level);
+  exponent('f', f);
+  exponent('rMin', rMin);
+  exponent('rMax', rMax);
+  const g = (lr: number) => Math.abs(maxPixelError(0, Math.exp(lr), f).value) - level;
+  const lr = firstCrossing(g, Math.log(Math.max(rMin, 1e-6)), Math.log(rMax), 48, 1e-7);
+  return lr === null ? null : Math.exp(lr);
+}
+
+/**
+ * The paper's last section ("standard deviations … less than 10 for exponents of 40 and [L,E] less than
+ * 120°"): the smallest [L,E] at which the standard deviation of Figure 5's surface (a grid × grid sampling
+ * of φ, θ, as errorSurface) crosses `level`, scanned every 15° (for small r it first falls, then rises).
+ * Null when the scan sees no crossing.
+ */
+export function leWhereStdReaches(
+  level: number,
+  r: number,
+  f = 4,
+  cutoff = false,
+  grid = 181,
+): number | null {
+  finite('level', level);
+  exponent('r', r);
+  exponent('f', f);
+  inRange('grid', grid, 2, 4096);
+  let out: ErrorSurface | undefined;
+  const std = (le: number) => {
+    out = errorSurface({ leDeg: le, r, f, nPhi: grid, nTheta: grid, cutoff }, out);
+    return surfaceStats(out.z).std - level;
+  };
+  return firstCrossing(std, 0, 180, 12, 0.02);
+}

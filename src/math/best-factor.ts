@@ -7,8 +7,8 @@
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
 import { maxPixelError, nuFromS, type MaxError } from './maxima.ts';
-import { argmaxAngle, bisectWhere, minimise1D } from './minimise.ts';
-import { rmsNodes, rmsOnNodes } from './rms-quadrature.ts';
+import { argmaxAngle, bisectWhere, minimiseBySlope } from './minimise.ts';
+import { rmsNodes, rmsOnNodes, rmsSlopes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
 /** The range of f searched by `bestFactor` up to [L,E] = 172°: [1/16, 16] (past it, see factorRange). */
@@ -79,15 +79,15 @@ function bestForMax(leDeg: number, r: number): BestFactor {
   return { f: fBest, error, fLow: fBest, fHigh: plateauEnd(leDeg, r, fBest, hi, error) };
 }
 
-/** The 'rms' metric: scan and golden section in log f over factorRange, on one rule fine enough for f = 16. */
+/**
+ * The 'rms' metric: the zero of d(∫ Y² dΩ)/d log f by safeguarded Newton steps over factorRange (the RMS is
+ * unimodal in f, tested), on one rule fine enough for f = 16.
+ */
 function bestForRms(leDeg: number, r: number): BestFactor {
   const nodes = rmsNodes(leDeg, r, F_RANGE[1] * r);
-  const g = (lf: number) => rmsOnNodes(nodes, Math.exp(lf) * r);
   const [lo, hi] = factorRange(leDeg).map(Math.log) as [number, number];
-  // 16 scan points over F_RANGE's factor of 256, as many per octave over a wider range.
-  const lf = minimise1D(g, lo, hi, Math.ceil((16 * (hi - lo)) / Math.log(256)), 1e-6);
-  const f = Math.exp(lf);
-  return { f, error: g(lf), fLow: f, fHigh: f };
+  const f = Math.exp(minimiseBySlope((x) => rmsSlopes(nodes, r, x), lo, hi, 1e-9));
+  return { f, error: rmsOnNodes(nodes, f * r), fLow: f, fHigh: f };
 }
 
 /**

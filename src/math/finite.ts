@@ -204,69 +204,195 @@ function refine(s: Scene, sign: number, phi0: number, theta0: number, h0: number
 /** Grid cells of a coarse scan kept as starting points for refinement. */
 const STARTS = 4;
 
+/** Samples per side of the blocks the coarse grid is pruned by. */
+const BLOCK = 8;
+
+/**
+ * The coarse grid of maxPixelErrorFinite: nP × nT samples hP and hT degrees apart, with their sines and
+ * cosines, and Y on the blocks (BLOCK × BLOCK samples, bP × bT of them) that were sampled.
+ */
+interface ScanGrid {
+  nP: number;
+  nT: number;
+  hP: number;
+  hT: number;
+  cosP: Float64Array;
+  sinP: Float64Array;
+  cosT: Float64Array;
+  sinT: Float64Array;
+  bP: number;
+  bT: number;
+  blocks: Map<number, Float64Array>;
+}
+
+/** The coarse grid for the scene, a quarter of the narrower lobe's width apart (gridStepDeg), not yet sampled. */
+function scanGrid(s: Scene): ScanGrid {
+  const step = gridStepDeg(s);
+  const nP = Math.min(4096, Math.ceil(180 / step)) + 1,
+    nT = Math.min(2048, Math.ceil(90 / step)) + 1;
+  const hP = 180 / (nP - 1),
+    hT = 90 / (nT - 1);
+  const cosP = new Float64Array(nP),
+    sinP = new Float64Array(nP),
+    cosT = new Float64Array(nT),
+    sinT = new Float64Array(nT);
+  for (let i = 0; i < nP; i++) [cosP[i], sinP[i]] = [cosDeg(i * hP), sinDeg(i * hP)];
+  for (let j = 0; j < nT; j++) [cosT[j], sinT[j]] = [cosDeg(j * hT), sinDeg(j * hT)];
+  const bP = Math.ceil(nP / BLOCK),
+    bT = Math.ceil(nT / BLOCK);
+  return { nP, nT, hP, hT, cosP, sinP, cosT, sinT, bP, bT, blocks: new Map() };
+}
+
+/** Y at grid sample (i, j), 0 in a block not sampled (where |Y| is below the bound that skipped it). */
+function gridAt(g: ScanGrid, i: number, j: number): number {
+  const block = g.blocks.get(Math.floor(j / BLOCK) * g.bP + Math.floor(i / BLOCK));
+  return block ? (block[(j % BLOCK) * BLOCK + (i % BLOCK)] as number) : 0;
+}
+
+/**
+ * An upper bound of |Y| over the normals within `delta` radians of N (unit): Y lies between −255(N·H)^n
+ * and 255(R·E)^r, and R·E and N·H change by at most G·delta on the way, G following from the rates at
+ * which E and L turn, at most 1/(d − 1) each (NOTES.md, "Finite eyes and lights"). 0 where the eye sees none
+ * of them (or the cut-off removes them all).
+ */
+function blockBound(s: Scene, nx: number, ny: number, nz: number, delta: number): number {
+  const kE = s.eyeInf ? 0 : 1 / (s.eyeDist - 1),
+    kL = s.lightInf ? 0 : 1 / (s.lightDist - 1);
+  let ex = 0,
+    ey = 0,
+    ez = 1,
+    lx = s.ldx,
+    ly = 0,
+    lz = s.ldz;
+  if (!s.eyeInf) {
+    const k = 1 / Math.sqrt(nx * nx + ny * ny + (s.eyeDist - nz) ** 2);
+    [ex, ey, ez] = [-nx * k, -ny * k, (s.eyeDist - nz) * k];
+  }
+  if (!s.lightInf) {
+    const px = s.lightDist * s.ldx - nx,
+      pz = s.lightDist * s.ldz - nz;
+    const k = 1 / Math.sqrt(px * px + ny * ny + pz * pz);
+    [lx, ly, lz] = [px * k, -ny * k, pz * k];
+  }
+  const en = nx * ex + ny * ey + nz * ez,
+    nl = nx * lx + ny * ly + nz * lz;
+  if (en + (1 + kE) * delta < 0 || (s.cutoff && nl + (1 + kL) * delta <= 0)) return 0;
+  const re = 2 * en * nl - (lx * ex + ly * ey + lz * ez) + (4 + 3 * (kE + kL)) * delta;
+  const sLen = Math.sqrt((lx + ex) ** 2 + (ly + ey) ** 2 + (lz + ez) ** 2),
+    sMin = sLen - (kE + kL) * delta;
+  const nh = sMin > 0 ? (nl + en) / sLen + (1 + (kE + kL) / sMin) * delta : 1;
+  return 255 * Math.max(clampedPow(Math.min(1, re), s.r), clampedPow(Math.min(1, nh), s.n));
+}
+
+/** blockBound of every block, by block index (k = bj·bP + bi). */
+function blockBounds(s: Scene, g: ScanGrid): Float64Array {
+  const { nP, nT, hP, hT, bP, bT } = g;
+  const bound = new Float64Array(bP * bT);
+  // Each sample of a block lies within (BLOCK − 1)/2 steps of its centre in φ and in θ, so within delta
+  // radians of the centre's normal (ds² = dθ² + sin²θ dφ² ≤ dθ² + dφ²); a short last block, within as much.
+  const delta = (Math.hypot(hP, hT) * (BLOCK - 1) * DEG) / 2;
+  for (let bj = 0; bj < bT; bj++) {
+    const t = Math.min(nT - 1, bj * BLOCK + (BLOCK - 1) / 2) * hT * DEG,
+      st = Math.sin(t);
+    for (let bi = 0; bi < bP; bi++) {
+      const p = Math.min(nP - 1, bi * BLOCK + (BLOCK - 1) / 2) * hP * DEG;
+      bound[bj * bP + bi] = blockBound(s, -st * Math.cos(p), Math.cos(t), st * Math.sin(p), delta);
+    }
+  }
+  return bound;
+}
+
+/** |Y| below this is taken as 0: a block whose bound is smaller is not sampled. */
+const NEGLIGIBLE = 1e-12;
+
+/**
+ * Samples Y on the grid's blocks in falling order of blockBound, skipping the blocks whose bound is below
+ * half the largest |Y| sampled so far (or NEGLIGIBLE), and all of them once a sample reaches 255, the
+ * largest |Y| there is: a grid a quarter of the lobe's width apart samples each peak within a few per cent
+ * of its value, so no skipped sample could start the winning refinement.
+ */
+function sampleBlocks(s: Scene, g: ScanGrid): void {
+  const { nP, nT, cosP, sinP, cosT, sinT, bP } = g;
+  const bound = blockBounds(s, g);
+  const order: number[] = [];
+  for (let k = 0; k < bound.length; k++) if ((bound[k] as number) >= NEGLIGIBLE) order.push(k);
+  order.sort((a, b) => (bound[b] as number) - (bound[a] as number));
+  let largest = 0;
+  for (const k of order) {
+    if ((bound[k] as number) < largest / 2 || largest >= 255) break;
+    const i0 = (k % bP) * BLOCK,
+      j0 = Math.floor(k / bP) * BLOCK;
+    const block = new Float64Array(BLOCK * BLOCK);
+    for (let j = j0; j < Math.min(nT, j0 + BLOCK); j++) {
+      const st = sinT[j] as number,
+        ct = cosT[j] as number;
+      for (let i = i0; i < Math.min(nP, i0 + BLOCK); i++) {
+        const y = sceneY(s, 0 - st * (cosP[i] as number), ct, st * (sinP[i] as number));
+        block[(j - j0) * BLOCK + (i - i0)] = y;
+        largest = Math.max(largest, Math.abs(y));
+      }
+    }
+    g.blocks.set(k, block);
+  }
+}
+
 /**
  * The extreme of Y with the largest magnitude (signed) over the normals the eye can see, and its
  * (φ, θ) with θ ≤ 90° (Y is even in cos θ). A 2-D search: a coarse grid over φ ∈ [0°, 180°],
- * θ ∈ [0°, 90°] a quarter of the highlight's width apart (at most 2°), then compass-search refinement from
- * the best few local extremes of each sign. With both at infinity this is maxPixelError (the 1-D
- * reduction of maxima.ts, which holds only there), cut-off included. Throws a RangeError for bad options.
+ * θ ∈ [0°, 90°] a quarter of the highlight's width apart (at most 2°), sampled only where a bound allows
+ * a large |Y|, then compass-search refinement from the best few local extremes of each sign. With both at
+ * infinity this is maxPixelError (the 1-D reduction of maxima.ts, which holds only there), cut-off
+ * included. Throws a RangeError for bad options.
  */
 export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   const s = sceneOf(options);
   if (s.eyeInf && s.lightInf) return maxPixelError(options.leDeg, s.r, options.f ?? 4, s.cutoff);
   sampledExponents(s.r, options.f ?? 4);
   if (s.r === 0) return { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
-  const step = gridStepDeg(s);
-  const nP = Math.min(4096, Math.ceil(180 / step)) + 1,
-    nT = Math.min(2048, Math.ceil(90 / step)) + 1;
-  const hP = 180 / (nP - 1),
-    hT = 90 / (nT - 1);
-  const grid = new Float64Array(nP * nT);
-  for (let j = 0; j < nT; j++) for (let i = 0; i < nP; i++) grid[j * nP + i] = yAt(s, i * hP, j * hT);
+  const g = scanGrid(s);
+  sampleBlocks(s, g);
   let best: MaxError = { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
   for (const sign of [1, -1]) {
-    for (const k of localExtremes(grid, nP, nT, sign)) {
-      const m = refine(s, sign, (k % nP) * hP, Math.floor(k / nP) * hT, Math.max(hP, hT));
+    for (const [i, j] of localExtremes(g, sign)) {
+      const m = refine(s, sign, i * g.hP, j * g.hT, Math.max(g.hP, g.hT));
       if (Math.abs(m.value) > Math.abs(best.value)) best = m;
     }
   }
   return best;
 }
 
-/** Indices of the STARTS largest grid values of sign·Y that are ≥ their 8 neighbours (and > 0). */
-function localExtremes(grid: Float64Array, nP: number, nT: number, sign: number): number[] {
-  const found: { k: number; v: number }[] = [];
-  for (let j = 0; j < nT; j++) {
-    for (let i = 0; i < nP; i++) {
-      const v = sign * (grid[j * nP + i] as number);
-      if (!(v > 0) || !isLocalMax(grid, nP, nT, i, j, sign, v)) continue;
-      found.push({ k: j * nP + i, v });
-      if (found.length > 4 * STARTS) {
-        found.sort((a, b) => b.v - a.v);
-        found.length = STARTS;
+/** The (i, j) of the STARTS largest sampled values of sign·Y that are ≥ their 8 neighbours (and > 0). */
+function localExtremes(g: ScanGrid, sign: number): [number, number][] {
+  const found: { i: number; j: number; v: number }[] = [];
+  const keys = [...g.blocks.keys()].sort((a, b) => a - b);
+  for (const k of keys) {
+    const block = g.blocks.get(k) as Float64Array;
+    const i0 = (k % g.bP) * BLOCK,
+      j0 = Math.floor(k / g.bP) * BLOCK;
+    for (let j = j0; j < Math.min(g.nT, j0 + BLOCK); j++) {
+      for (let i = i0; i < Math.min(g.nP, i0 + BLOCK); i++) {
+        const v = sign * (block[(j - j0) * BLOCK + (i - i0)] as number);
+        if (!(v > 0) || !isLocalMax(g, i, j, sign, v)) continue;
+        found.push({ i, j, v });
+        if (found.length > 4 * STARTS) {
+          found.sort((a, b) => b.v - a.v);
+          found.length = STARTS;
+        }
       }
     }
   }
   found.sort((a, b) => b.v - a.v);
-  return found.slice(0, STARTS).map((e) => e.k);
+  return found.slice(0, STARTS).map((e) => [e.i, e.j]);
 }
 
-/** Whether sign·grid at (i, j) is at least each of its (up to 8) neighbours'. */
-function isLocalMax(
-  grid: Float64Array,
-  nP: number,
-  nT: number,
-  i: number,
-  j: number,
-  sign: number,
-  v: number,
-): boolean {
+/** Whether sign·Y at grid sample (i, j) is at least each of its (up to 8) neighbours'. */
+function isLocalMax(g: ScanGrid, i: number, j: number, sign: number, v: number): boolean {
   for (let dj = -1; dj <= 1; dj++) {
     for (let di = -1; di <= 1; di++) {
       const ii = i + di,
         jj = j + dj;
-      if ((di === 0 && dj === 0) || ii < 0 || jj < 0 || ii >= nP || jj >= nT) continue;
-      if (sign * (grid[jj * nP + ii] as number) > v) return false;
+      if ((di === 0 && dj === 0) || ii < 0 || jj < 0 || ii >= g.nP || jj >= g.nT) continue;
+      if (sign * gridAt(g, ii, jj) > v) return false;
     }
   }
   return true;

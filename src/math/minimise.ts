@@ -132,3 +132,37 @@ export function firstCrossing(
   }
   return null;
 }
+
+/** A function's value and its first two derivatives at a point. */
+export interface Slopes {
+  s: number;
+  ds: number;
+  d2s: number;
+}
+
+/**
+ * The x in [lo, hi] minimising a smooth unimodal g given with its derivatives: an end when g rises from
+ * lo or falls to hi, else the zero of g′ by Newton steps kept inside the bracket where g′ changes sign
+ * (bisection when a step leaves it or g″ ≤ 0), to |Δx| ≤ tol.
+ */
+export function minimiseBySlope(g: (x: number) => Slopes, lo: number, hi: number, tol: number): number {
+  const atLo = g(lo);
+  if (atLo.ds >= 0) return lo;
+  const atHi = g(hi);
+  if (atHi.ds <= 0) return hi;
+  let a = lo,
+    b = hi;
+  // The secant of g′ across the bracket as the first guess.
+  let x = a - (atLo.ds * (b - a)) / (atHi.ds - atLo.ds);
+  for (let it = 0; it < 100; it++) {
+    const v = g(x);
+    if (v.ds < 0) a = x;
+    else b = x;
+    const newton = v.d2s > 0 ? x - v.ds / v.d2s : NaN;
+    const next = newton > a && newton < b ? newton : (a + b) / 2;
+    const done = Math.abs(next - x) <= tol || b - a <= tol;
+    x = next;
+    if (done) break;
+  }
+  return x;
+}

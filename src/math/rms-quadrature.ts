@@ -51,11 +51,14 @@ function nodes(br: readonly number[], xs: number[], ws: number[]): void {
   }
 }
 
-/** The quadrature's nodes for one [L,E] and r: weight (dΩ and the doubling included), 255·(R·E)^r and N·H. */
+/**
+ * The quadrature's nodes for one [L,E] and r: weight (dΩ and the doubling included), 255·(R·E)^r, and
+ * log N·H (−Infinity where N·H ≤ 0), so that (N·H)^n costs one exp.
+ */
 export interface RmsNodes {
   w: Float64Array;
   a: Float64Array;
-  nh: Float64Array;
+  logNh: Float64Array;
 }
 
 /** The θ in (0, π/2) where R·E = 0 on the meridian at φ (R·E = 2 sin²θ sin φ·A − cos a), if any. */
@@ -100,21 +103,49 @@ export function rmsNodes(leDeg: number, r: number, nMax: number): RmsNodes {
         nh = Math.min(1, nx * hx + nz * hz);
       ws.push(2 * (pw[i] as number) * (tw[j] as number) * st);
       as.push(255 * clampedPow(re, r));
-      nhs.push(nh);
+      nhs.push(nh > 0 ? Math.log(nh) : -Infinity);
     }
   }
-  return { w: Float64Array.from(ws), a: Float64Array.from(as), nh: Float64Array.from(nhs) };
+  return { w: Float64Array.from(ws), a: Float64Array.from(as), logNh: Float64Array.from(nhs) };
+}
+
+/** 255·(N·H)^n at a node from its log N·H (0 where negligible, below 1e-30; 1 for n = 0, as clampedPow). */
+function nhTerm(logNh: number, n: number, logCut: number): number {
+  if (n === 0) return 255;
+  return logNh <= logCut ? 0 : 255 * Math.exp(n * logNh);
 }
 
 /** √(∫ Y² dΩ / 2π) on the nodes for the N.H exponent n. */
 export function rmsOnNodes(q: RmsNodes, n: number): number {
-  const nhCut = negligibleBelow(n);
+  const logCut = Math.log(negligibleBelow(n));
   let total = 0;
   for (let k = 0; k < q.w.length; k++) {
-    const nh = q.nh[k] as number,
-      a = q.a[k] as number;
-    const y = nh <= nhCut ? a : a - 255 * clampedPow(nh, n);
+    const y = (q.a[k] as number) - nhTerm(q.logNh[k] as number, n, logCut);
     total += (q.w[k] as number) * y * y;
   }
   return Math.sqrt(total / (2 * Math.PI));
+}
+
+/**
+ * S(x) = ∫ Y² dΩ on the nodes for the N.H exponent n = r·e^x (x = log f) and its first two derivatives in
+ * x, from one exp per node: with b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ.
+ */
+export function rmsSlopes(q: RmsNodes, r: number, x: number): { s: number; ds: number; d2s: number } {
+  const n = r * Math.exp(x),
+    logCut = Math.log(negligibleBelow(n));
+  let s = 0,
+    s1 = 0,
+    s2 = 0;
+  for (let k = 0; k < q.w.length; k++) {
+    const w = q.w[k] as number,
+      lam = q.logNh[k] as number;
+    const b = nhTerm(lam, n, logCut),
+      y = (q.a[k] as number) - b;
+    s += w * y * y;
+    if (b === 0) continue;
+    s1 -= 2 * w * y * b * lam;
+    s2 += 2 * w * b * lam * lam * (b - y);
+  }
+  // d/dx = n·d/dn, d²/dx² = n²·d²/dn² + n·d/dn.
+  return { s, ds: n * s1, d2s: n * n * s2 + n * s1 };
 }

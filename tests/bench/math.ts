@@ -1,0 +1,152 @@
+/**
+ * Benchmark of the math a slider drives: each slow function timed at a spread of settings covering the
+ * ranges the controls allow (src/state/params.ts: [L,E] 0–180°, r up to 1000, f up to 16, eye and light
+ * distances 1.5–20, the cut-off), the worst of them printed beside its goal. With `--before`, the
+ * implementation these replaced (tests/support/math-reference) is timed in the same run at each
+ * function's worst setting (minutes: the old distance sweep alone takes seconds). Run:
+ * npx tsx tests/bench/math.ts [--before] (exits 1 if a goal is missed).
+ */
+import { pathToFileURL } from 'node:url';
+import {
+  bestFactor,
+  leWhereStdReaches,
+  maxErrorAgainstDistance,
+  maxPixelErrorFinite,
+  type DistanceSweepOptions,
+  type FiniteOptions,
+} from '../../src/math/index.ts';
+import { bestFactor as bestFactorBefore } from '../support/math-reference/best-factor.ts';
+import {
+  maxErrorAgainstDistance as sweepBefore,
+  maxPixelErrorFinite as finiteBefore,
+} from '../support/math-reference/finite.ts';
+import { leWhereStdReaches as stdBefore } from '../support/math-reference/thresholds.ts';
+
+/** One function: its settings, how to call the current and the former implementation, and its goal. */
+interface Case<A> {
+  name: string;
+  goalMs: number;
+  settings: A[];
+  now: (a: A) => unknown;
+  before: (a: A) => unknown;
+  show: (a: A) => string;
+}
+
+/** Median of `runs` timed calls after one untimed call, in ms. */
+function medianMs(fn: () => unknown, runs: number): number {
+  let sink = Number(Boolean(fn()));
+  const ms: number[] = [];
+  for (let k = 0; k < runs; k++) {
+    const t0 = performance.now();
+    sink += Number(Boolean(fn()));
+    ms.push(performance.now() - t0);
+  }
+  if (sink < 0) console.log(sink); // keeps the results alive
+  ms.sort((a, b) => a - b);
+  return ms[ms.length >> 1] as number;
+}
+
+/** One timed call, in ms (for the former implementation, seconds per call at its worst). */
+function onceMs(fn: () => unknown): number {
+  const t0 = performance.now();
+  fn();
+  return performance.now() - t0;
+}
+
+const LES = [0, 90, 150, 179, 180];
+const cross = <T, U>(xs: readonly T[], ys: readonly U[]): [T, U][] =>
+  xs.flatMap((x) => ys.map((y) => [x, y] as [T, U]));
+
+/** Settings of the finite-distance search: the eye near or far, or a near point light, directional otherwise. */
+const SCENES: Pick<FiniteOptions, 'eyeDist' | 'lightDist'>[] = [
+  { eyeDist: 1.5 },
+  { eyeDist: 20 },
+  { lightDist: 1.5 },
+  { eyeDist: 1.5, lightDist: 1.5 },
+];
+const finiteSettings: FiniteOptions[] = cross([0, 90, 170], cross([10, 1000], [0, 4, 16])).flatMap(
+  ([leDeg, [r, f]]) => SCENES.map((sc) => ({ leDeg, r, f, ...sc })),
+);
+finiteSettings.push({ leDeg: 90, r: 1000, f: 16, eyeDist: 1.5, cutoff: true });
+
+const sweepSettings: DistanceSweepOptions[] = cross(
+  [0, 90, 170],
+  cross([4, 16], ['eye', 'light'] as const),
+).map(([leDeg, [f, vary]]) => ({ leDeg, r: 1000, f, vary, dMin: 1.5, dMax: 50, count: 24 }));
+
+const factorSettings = cross(LES, [0.5, 1, 10, 1000]);
+
+const CASES: Case<never>[] = [
+  {
+    name: 'maxErrorAgainstDistance (24 distances)',
+    goalMs: 100,
+    settings: sweepSettings,
+    now: (o: DistanceSweepOptions) => maxErrorAgainstDistance(o),
+    before: (o: DistanceSweepOptions) => sweepBefore(o),
+    show: (o: DistanceSweepOptions) => `le ${o.leDeg}, r ${o.r}, f ${o.f}, ${o.vary} 1.5–50`,
+  } satisfies Case<DistanceSweepOptions>,
+  {
+    name: 'maxPixelErrorFinite',
+    goalMs: 10,
+    settings: finiteSettings,
+    now: (o: FiniteOptions) => maxPixelErrorFinite(o),
+    before: (o: FiniteOptions) => finiteBefore(o),
+    show: (o: FiniteOptions) =>
+      `le ${o.leDeg}, r ${o.r}, f ${o.f}, eye ${o.eyeDist ?? '∞'}, light ${o.lightDist ?? '∞'}` +
+      (o.cutoff ? ', cut-off' : ''),
+  } satisfies Case<FiniteOptions>,
+  {
+    name: "bestFactor(…, 'rms')",
+    goalMs: 16,
+    settings: factorSettings,
+    now: ([le, r]: [number, number]) => bestFactor(le, r, 'rms'),
+    before: ([le, r]: [number, number]) => bestFactorBefore(le, r, 'rms'),
+    show: ([le, r]: [number, number]) => `le ${le}, r ${r}`,
+  } satisfies Case<[number, number]>,
+  {
+    name: "bestFactor(…, 'max')",
+    goalMs: 5,
+    settings: factorSettings,
+    now: ([le, r]: [number, number]) => bestFactor(le, r, 'max'),
+    before: ([le, r]: [number, number]) => bestFactorBefore(le, r, 'max'),
+    show: ([le, r]: [number, number]) => `le ${le}, r ${r}`,
+  } satisfies Case<[number, number]>,
+  {
+    name: 'leWhereStdReaches (181² grid)',
+    goalMs: 10,
+    settings: cross([1, 10, 40, 180, 1000], [false, true]),
+    now: ([r, cutoff]: [number, boolean]) => leWhereStdReaches(10, r, 4, cutoff),
+    before: ([r, cutoff]: [number, boolean]) => stdBefore(10, r, 4, cutoff),
+    show: ([r, cutoff]: [number, boolean]) => `level 10, r ${r}, f 4${cutoff ? ', cut-off' : ''}`,
+  } satisfies Case<[number, boolean]>,
+] as unknown as Case<never>[];
+
+/** Runs the benchmark and prints one line per function; returns whether every worst case met its goal. */
+export function benchMath(withBefore: boolean): boolean {
+  let pass = true;
+  console.log(
+    'worst case over the settings listed in tests/bench/math.ts (median of 3 runs after a warm-up at each)' +
+      (withBefore ? ', and the former implementation at that setting (one run)' : ''),
+  );
+  for (const c of CASES) {
+    let worst = -1,
+      at: never | undefined;
+    for (const a of c.settings) {
+      const ms = medianMs(() => c.now(a), 3);
+      if (ms > worst) [worst, at] = [ms, a];
+    }
+    const where = at === undefined ? '' : c.show(at);
+    const before =
+      withBefore && at !== undefined ? `, before ${onceMs(() => c.before(at)).toFixed(1)} ms` : '';
+    const ok = worst <= c.goalMs;
+    pass &&= ok;
+    console.log(
+      `${ok ? 'PASS' : 'FAIL'}  ${c.name}: worst ${worst.toFixed(2)} ms (${where}), goal ≤ ${c.goalMs} ms${before}`,
+    );
+  }
+  return pass;
+}
+
+if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
+  process.exitCode = benchMath(process.argv.includes('--before')) ? 0 : 1;
+}

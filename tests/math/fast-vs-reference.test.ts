@@ -1,0 +1,123 @@
+/**
+ * The faster searches and surfaces against the implementations they replaced (tests/support/math-reference),
+ * on grids of settings over the ranges the controls allow: the same extremes, the same optima, the same
+ * samples, to the tolerances the other tests hold.
+ */
+import { describe, expect, it } from 'vitest';
+import {
+  bestFactor,
+  errorSurface,
+  leWhereStdReaches,
+  maxErrorAgainstDistance,
+  maxPixelErrorFinite,
+  type FiniteOptions,
+} from '../../src/math/index.ts';
+import { bestFactor as bestFactorRef } from '../support/math-reference/best-factor.ts';
+import {
+  maxErrorAgainstDistance as sweepRef,
+  maxPixelErrorFinite as finiteRef,
+} from '../support/math-reference/finite.ts';
+import { errorSurface as surfaceRef } from '../support/math-reference/pixel-error.ts';
+import { leWhereStdReaches as stdRef } from '../support/math-reference/thresholds.ts';
+
+const SCENES: Pick<FiniteOptions, 'eyeDist' | 'lightDist'>[] = [
+  { eyeDist: 1.5 },
+  { eyeDist: 5 },
+  { lightDist: 1.5 },
+  { eyeDist: 2, lightDist: 3 },
+  { eyeDist: 20, lightDist: 20 },
+];
+
+describe('maxPixelErrorFinite against the full-grid search it replaced', () => {
+  it('finds the same extreme (1e-7 relative; the same normal where it is unique) over [L,E], r, f, eye and light', () => {
+    let k = 0;
+    for (const leDeg of [0, 60, 120, 170, 180]) {
+      for (const r of [1, 10, 60]) {
+        for (const f of [0, 0.5, 4, 16]) {
+          for (const sc of SCENES) {
+            const o: FiniteOptions = { leDeg, r, f, ...sc, cutoff: k++ % 2 === 1 };
+            const a = maxPixelErrorFinite(o),
+              b = finiteRef(o);
+            const where = JSON.stringify(o);
+            expect(Math.abs(a.value - b.value), where).toBeLessThanOrEqual(
+              1e-7 * Math.max(1, Math.abs(b.value)),
+            );
+            // |Y| = 255 is a plateau (f = 0: −255 wherever R·E ≤ 0) and |Y| below 1e-12 is taken as 0:
+            // any normal there is the extreme.
+            if (Math.abs(b.value) < 255 - 1e-9 && Math.abs(b.value) > 1e-6) {
+              expect(Math.abs(a.phiDeg - b.phiDeg), where).toBeLessThan(1e-3);
+              expect(Math.abs(a.thetaDeg - b.thetaDeg), where).toBeLessThan(1e-3);
+            }
+          }
+        }
+      }
+    }
+  }, 180_000);
+
+  it('gives the same sweep over distance at r = 200, f = 16 (the narrow lobes the block bound prunes most)', () => {
+    for (const vary of ['eye', 'light'] as const) {
+      const o = { leDeg: 90, r: 200, f: 16, vary, count: 6 };
+      const a = maxErrorAgainstDistance(o),
+        b = sweepRef(o);
+      for (let k = 0; k < 6; k++) {
+        expect(Math.abs((a.value[k] as number) - (b.value[k] as number))).toBeLessThanOrEqual(
+          1e-7 * Math.abs(b.value[k] as number),
+        );
+      }
+    }
+  }, 120_000);
+});
+
+describe("bestFactor 'rms' against the scan and golden section it replaced", () => {
+  it('finds the same f (1e-6 relative, the former tolerance in log f) and an RMS no larger', () => {
+    for (const le of [0, 90, 172, 180]) {
+      for (const r of [0.5, 2, 30, 1000]) {
+        const a = bestFactor(le, r, 'rms'),
+          b = bestFactorRef(le, r, 'rms');
+        expect(Math.abs(a.f - b.f) / b.f, `${le}, ${r}`).toBeLessThan(1e-6);
+        expect(a.error, `${le}, ${r}`).toBeLessThanOrEqual(b.error * (1 + 1e-12));
+        expect(a.error, `${le}, ${r}`).toBeGreaterThan(b.error * (1 - 1e-7));
+      }
+    }
+  }, 180_000);
+});
+
+describe('errorSurface against the two-power loop it replaced', () => {
+  it('gives the same samples (one float32 rounding, or 1e-9 where the two terms cancel)', () => {
+    for (const leDeg of [0, 37, 90, 143, 180]) {
+      for (const [r, f] of [
+        [0, 4],
+        [1, 0],
+        [10, 4],
+        [200, 16],
+        [1000, 0.25],
+      ] as const) {
+        for (const cutoff of [false, true]) {
+          const o = { leDeg, r, f, cutoff, nPhi: 61, nTheta: 47 };
+          const a = errorSurface(o).z,
+            b = surfaceRef(o).z;
+          for (let k = 0; k < b.length; k++) {
+            const tol = Math.max(Math.abs(b[k] as number) * 2 ** -23, 1e-9);
+            expect(
+              Math.abs((a[k] as number) - (b[k] as number)),
+              `${JSON.stringify(o)} [${k}]`,
+            ).toBeLessThanOrEqual(tol);
+          }
+        }
+      }
+    }
+  });
+
+  it('moves leWhereStdReaches by less than its 0.02° tolerance', () => {
+    for (const [r, cutoff] of [
+      [1, false],
+      [40, false],
+      [180, true],
+    ] as const) {
+      const a = leWhereStdReaches(10, r, 4, cutoff),
+        b = stdRef(10, r, 4, cutoff);
+      expect(a === null).toBe(b === null);
+      if (a !== null && b !== null) expect(Math.abs(a - b)).toBeLessThan(0.02);
+    }
+  });
+});

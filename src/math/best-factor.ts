@@ -6,7 +6,7 @@
  */
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
-import { maxPixelError, nuFromS, type MaxError } from './maxima.ts';
+import { maxPixelError, meridianAndPlane, nuFromS, type MaxError } from './maxima.ts';
 import { argmaxAngle, bisectWhere, minimiseBySlope } from './minimise.ts';
 import { rmsNodes, rmsOnNodes, rmsSlopes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
@@ -51,21 +51,55 @@ function maxAbs(leDeg: number, r: number, f: number): number {
   return Math.abs(maxPixelError(leDeg, r, f).value);
 }
 
-/** The crossing of u and v: the least f in [lo, hi] where maxPixelError's extreme is positive (bisection). */
+/**
+ * The crossing of u and v: the least f in [lo, hi] where u ≥ v (maxPixelError's extreme is positive), to
+ * 1e-12·hi. u − v rises with f, so the Illinois variant of regula falsi, which halves the value kept at an
+ * end that stays, closes the bracket from both sides in a few steps (bisection where a step falls outside).
+ */
 function crossing(leDeg: number, r: number, lo: number, hi: number): number {
-  if (maxPixelError(leDeg, r, lo).value >= 0) return lo;
-  if (maxPixelError(leDeg, r, hi).value < 0) return hi;
-  return bisectWhere((f) => maxPixelError(leDeg, r, f).value >= 0, lo, hi, 1e-12 * hi)[1];
+  const d = (f: number) => {
+    const { u, v } = meridianAndPlane(leDeg, r, f * r);
+    return u - v;
+  };
+  let a = lo,
+    b = hi,
+    da = d(a),
+    db = d(b);
+  if (da >= 0) return lo;
+  if (db < 0) return hi;
+  for (let it = 0, side = 0; it < 200 && b - a > 1e-12 * hi; it++) {
+    let x = b - (db * (b - a)) / (db - da);
+    if (!(x > a && x < b)) x = (a + b) / 2;
+    if (x <= a || x >= b) break;
+    const dx = d(x);
+    if (dx >= 0) {
+      [b, db] = [x, dx];
+      if (side === 1) da /= 2;
+      side = 1;
+    } else {
+      [a, da] = [x, dx];
+      if (side === -1) db /= 2;
+      side = -1;
+    }
+  }
+  return b;
 }
 
 /**
- * The largest f in [lo, hi] whose |maxPixelError| is within 1e-7 (relative) of `level`, by bisection; the
- * tolerance absorbs maxPixelError's own rounding on the plateau (about 1e-9 relative).
+ * The largest f in [lo, hi] whose |maxPixelError| is within 1e-7 (relative) of `level`: steps from lo
+ * growing fourfold until one leaves that level, then bisection to 1e-12·hi; the tolerance absorbs
+ * maxPixelError's own rounding on the plateau (about 1e-9 relative).
  */
 function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: number): number {
   const cap = level * (1 + 1e-7) + 1e-12;
-  if (maxAbs(leDeg, r, hi) <= cap) return hi;
-  return bisectWhere((f) => maxAbs(leDeg, r, f) > cap, lo, hi, 1e-12 * hi)[0];
+  const above = (f: number) => maxAbs(leDeg, r, f) > cap;
+  let a = lo;
+  for (let step = 1e-9 * hi; a < hi; step *= 4) {
+    const b = Math.min(hi, a + step);
+    if (above(b)) return bisectWhere(above, a, b, 1e-12 * hi)[0];
+    a = b;
+  }
+  return hi;
 }
 
 /** The 'max' metric: the crossing of u and v, and the plateau of minimisers that may follow it. */

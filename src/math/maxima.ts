@@ -40,6 +40,22 @@ function nearGrazing(n: number): number {
 }
 
 /**
+ * The two extremes maxPixelError compares, without the cut-off: u = max Y⁺ on the meridian through H and
+ * v = −min Y⁻ in the plane of L and E (NOTES.md, "The best factor"); maxPixelError's extreme is u when
+ * u ≥ v, else −v. For inputs already checked (n = f·r).
+ */
+export function meridianAndPlane(leDeg: number, r: number, n: number): { u: number; v: number } {
+  const cb = cosDeg(leDeg / 2),
+    cb2 = cb * cb;
+  const m = Math.max(n, r, 1);
+  const upper = (p: number, s: number) => yMeridian(p, s, cb2, r, n);
+  const lower = (p: number, s: number) => yCoplanar(p, s, r, n);
+  const up = argmaxAngle(upper, m),
+    lo = argmaxAngle((p, s) => -lower(p, s), m);
+  return { u: upper(up.p, up.s), v: -lower(lo.p, lo.s) };
+}
+
+/**
  * Table 3: the extreme of Y = 255((R·E)^r − (N·H)^{fr}) over all normals with φ, θ ∈ [0°, 180°] that has
  * the largest magnitude, signed, with its (φ, θ); with `cutoff`, over the normals with N·L > 0 only (Y is
  * 0 elsewhere). [L,E] = 180° returns the limit (255 at N = [0, 1, 0] as H → [−1, 0, 0]; 0 with the

@@ -32,8 +32,8 @@ interface Case<A> {
   show: (a: A) => string;
 }
 
-/** Median of `runs` timed calls after one untimed call, in ms. */
-function medianMs(fn: () => unknown, runs: number): number {
+/** Best and median of `runs` timed calls after one untimed call, in ms. */
+function timeMs(fn: () => unknown, runs: number): { best: number; median: number } {
   let sink = Number(Boolean(fn()));
   const ms: number[] = [];
   for (let k = 0; k < runs; k++) {
@@ -43,7 +43,7 @@ function medianMs(fn: () => unknown, runs: number): number {
   }
   if (sink < 0) console.log(sink); // keeps the results alive
   ms.sort((a, b) => a - b);
-  return ms[ms.length >> 1] as number;
+  return { best: ms[0] as number, median: ms[ms.length >> 1] as number };
 }
 
 /** One timed call, in ms (for the former implementation, seconds per call at its worst). */
@@ -125,23 +125,27 @@ const CASES: Case<never>[] = [
 export function benchMath(withBefore: boolean): boolean {
   let pass = true;
   console.log(
-    'worst case over the settings listed in tests/bench/math.ts (median of 3 runs after a warm-up at each)' +
-      (withBefore ? ', and the former implementation at that setting (one run)' : ''),
+    'each function at every setting listed in tests/bench/math.ts, 1 warm-up + 3 runs: the worst setting by median ' +
+      '(the verdict) and the worst best-of-3 (less swayed by a loaded machine)' +
+      (withBefore ? ', and the former implementation at the worst setting (one run)' : ''),
   );
   for (const c of CASES) {
-    let worst = -1,
+    let worst = { best: -1, median: -1 },
+      worstBest = -1,
       at: never | undefined;
     for (const a of c.settings) {
-      const ms = medianMs(() => c.now(a), 3);
-      if (ms > worst) [worst, at] = [ms, a];
+      const t = timeMs(() => c.now(a), 3);
+      if (t.median > worst.median) [worst, at] = [t, a];
+      worstBest = Math.max(worstBest, t.best);
     }
     const where = at === undefined ? '' : c.show(at);
     const before =
       withBefore && at !== undefined ? `, before ${onceMs(() => c.before(at)).toFixed(1)} ms` : '';
-    const ok = worst <= c.goalMs;
+    const ok = worst.median <= c.goalMs;
     pass &&= ok;
     console.log(
-      `${ok ? 'PASS' : 'FAIL'}  ${c.name}: worst ${worst.toFixed(2)} ms (${where}), goal ≤ ${c.goalMs} ms${before}`,
+      `${ok ? 'PASS' : 'FAIL'}  ${c.name}: worst median ${worst.median.toFixed(2)} ms (${where}), ` +
+        `worst best ${worstBest.toFixed(2)} ms, goal ≤ ${c.goalMs} ms${before}`,
     );
   }
   return pass;

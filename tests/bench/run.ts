@@ -1,6 +1,7 @@
 /**
  * `npm run bench`: timings of the math module, printed side by side with a C -O3 baseline compiled and
- * run in the same run (tests/bench/surface.c), the npm package's sizes (package.ts), then the browser
+ * run in the same run (tests/bench/surface.c), the slow math at its worst settings beside its goals
+ * (math.ts; `--before` adds the former implementation), the npm package's sizes (package.ts), then the browser
  * benchmarks (grid.ts, surface-latency.ts, site.ts; `npm run bench -- --node-only` skips them). Not a test
  * (vitest never runs it): it prints figures and PASS/FAIL lines, then exits 1 if any line FAILed so that a
  * human notices. Budget lines compare medians; the C comparison compares best against best.
@@ -12,6 +13,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { errorSurface, table3, type SurfaceOptions } from '../../src/math/index.ts';
 import { benchGrid } from './grid.ts';
+import { benchMath } from './math.ts';
 import { benchPackage } from './package.ts';
 import { benchSite } from './site.ts';
 import { benchSurfaceLatency } from './surface-latency.ts';
@@ -96,7 +98,11 @@ if (gcc.error || gcc.status !== 0) {
       console.log(
         '   the C loop evaluates every sample with pow: this compares implementations, not formulas)',
       );
-      verdict(js.best <= c.ms, `JS no slower than C -O3: JS best ${ms(js.best)} vs C best ${ms(c.ms)}`);
+      verdict(
+        js.best <= c.ms,
+        `errorSurface 1024² vs C -O3 (trigonometry hoisted): ratio ${(js.best / c.ms).toFixed(2)}, goal ≤ 1.00 ` +
+          `(JS best ${ms(js.best)}, C best ${ms(c.ms)})`,
+      );
       // The C file prints z[(n/3)·n + n/4]; errorSurface lays z out the same way (z[j·nPhi + i]).
       const k = Math.floor(N / 3) * N + Math.floor(N / 4);
       const z = reuse.z[k] as number;
@@ -126,11 +132,16 @@ console.log(
 );
 verdict(s.median < 5, `errorSurface 181x181 under 5 ms: median ${ms(s.median)}`);
 
-// 4. The npm package's sizes: tarball, installed, ES module gzip, requiredF alone after tree-shaking.
+// 4. The math a slider drives, each at its worst setting beside its goal (math.ts; --before adds the
+//    former implementation, kept in tests/support/math-reference, timed at the same setting).
+console.log('\nthe slow math (tests/bench/math.ts):');
+verdict(benchMath(process.argv.includes('--before')), 'the slow math within its goals');
+
+// 5. The npm package's sizes: tarball, installed, ES module gzip, requiredF alone after tree-shaking.
 console.log('\nthe npm package (npm pack, installed into a fresh project):');
 verdict(await benchPackage(), 'the package within its size goals');
 
-// 5. In headless Chromium (skipped with --node-only): Figure 2's frame time beside MeshPhongMaterial,
+// 6. In headless Chromium (skipped with --node-only): Figure 2's frame time beside MeshPhongMaterial,
 //    a control change to Figure 5 redrawn, and the article's load.
 if (!process.argv.includes('--node-only')) {
   const browserBenches = [

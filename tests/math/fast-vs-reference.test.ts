@@ -82,6 +82,21 @@ describe("bestFactor 'rms' against the scan and golden section it replaced", () 
   }, 180_000);
 });
 
+describe("bestFactor 'max' against the bisections it replaced", () => {
+  it('finds the same crossing, error and plateau end (1e-8 relative, the crossing being found to 1e-12·16)', () => {
+    for (const le of [0, 45, 90, 120, 150, 165, 172, 176, 179, 180]) {
+      for (const r of [0.1, 0.5, 1.5, 3, 10, 100, 1000]) {
+        const a = bestFactor(le, r, 'max'),
+          b = bestFactorRef(le, r, 'max');
+        const at = `${le}, ${r}`;
+        expect(Math.abs(a.f - b.f), at).toBeLessThanOrEqual(1e-8 * b.f + 1e-10);
+        expect(Math.abs(a.error - b.error), at).toBeLessThanOrEqual(1e-8 * Math.max(1, b.error));
+        expect(Math.abs(a.fHigh - b.fHigh), at).toBeLessThanOrEqual(1e-8 * b.fHigh + 1e-10);
+      }
+    }
+  }, 120_000);
+});
+
 describe('errorSurface against the two-power loop it replaced', () => {
   it('gives the same samples (one float32 rounding, or 1e-9 where the two terms cancel)', () => {
     for (const leDeg of [0, 37, 90, 143, 180]) {

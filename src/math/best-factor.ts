@@ -7,7 +7,7 @@
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
 import { maxPixelError, meridianAndPlane, nuFromS, type MaxError } from './maxima.ts';
-import { argmaxAngle, bisectWhere, minimiseBySlope } from './minimise.ts';
+import { argmaxAngle, bisectWhere, closeBracket, minimiseBySlope } from './minimise.ts';
 import { rmsNodes, rmsOnNodes, rmsSlopes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
@@ -53,36 +53,18 @@ function maxAbs(leDeg: number, r: number, f: number): number {
 
 /**
  * The crossing of u and v: the least f in [lo, hi] where u ≥ v (maxPixelError's extreme is positive), to
- * 1e-12·hi. u − v rises with f, so the Illinois variant of regula falsi, which halves the value kept at an
- * end that stays, closes the bracket from both sides in a few steps (bisection where a step falls outside).
+ * 1e-12·hi. u − v rises with f, so regula falsi (closeBracket) closes in on its zero in a few steps.
  */
 function crossing(leDeg: number, r: number, lo: number, hi: number): number {
   const d = (f: number) => {
     const { u, v } = meridianAndPlane(leDeg, r, f * r);
     return u - v;
   };
-  let a = lo,
-    b = hi,
-    da = d(a),
-    db = d(b);
-  if (da >= 0) return lo;
-  if (db < 0) return hi;
-  for (let it = 0, side = 0; it < 200 && b - a > 1e-12 * hi; it++) {
-    let x = b - (db * (b - a)) / (db - da);
-    if (!(x > a && x < b)) x = (a + b) / 2;
-    if (x <= a || x >= b) break;
-    const dx = d(x);
-    if (dx >= 0) {
-      [b, db] = [x, dx];
-      if (side === 1) da /= 2;
-      side = 1;
-    } else {
-      [a, da] = [x, dx];
-      if (side === -1) db /= 2;
-      side = -1;
-    }
-  }
-  return b;
+  const dLo = d(lo),
+    dHi = d(hi);
+  if (dLo >= 0) return lo;
+  if (dHi < 0) return hi;
+  return closeBracket(d, lo, hi, dLo, dHi, 1e-12 * hi)[1];
 }
 
 /**

@@ -110,8 +110,43 @@ export function bisectWhere(
 }
 
 /**
+ * A bracket [a, b] of g's sign change, g(a) < 0 ≤ g(b) (ga, gb given), narrowed to b − a ≤ tol by the
+ * Illinois variant of regula falsi: the secant's zero, halving the value kept at an end that stays, so
+ * that both ends close in superlinearly (bisection where the secant falls outside or doubles run out).
+ */
+export function closeBracket(
+  g: (x: number) => number,
+  lo: number,
+  hi: number,
+  gLo: number,
+  gHi: number,
+  tol: number,
+): [number, number] {
+  let a = lo,
+    b = hi,
+    ga = gLo,
+    gb = gHi;
+  for (let it = 0, side = 0; it < 200 && b - a > tol; it++) {
+    let x = b - (gb * (b - a)) / (gb - ga);
+    if (!(x > a && x < b)) x = (a + b) / 2;
+    if (x <= a || x >= b) break;
+    const gx = g(x);
+    if (gx >= 0) {
+      [b, gb] = [x, gx];
+      if (side === 1) ga /= 2;
+      side = 1;
+    } else {
+      [a, ga] = [x, gx];
+      if (side === -1) gb /= 2;
+      side = -1;
+    }
+  }
+  return [a, b];
+}
+
+/**
  * The first x in [lo, hi] where g changes sign: a scan of `scan` + 1 even points for the first sign change
- * (so g need not be monotone), then bisection inside it to |Δx| ≤ tol. Null when the scan sees none.
+ * (so g need not be monotone), then closeBracket inside it to |Δx| ≤ tol. Null when the scan sees none.
  */
 export function firstCrossing(
   g: (x: number) => number,
@@ -120,15 +155,21 @@ export function firstCrossing(
   scan: number,
   tol: number,
 ): number | null {
-  const below = g(lo) < 0;
-  let prev = lo;
+  const gLo = g(lo),
+    below = gLo < 0;
+  let prev = lo,
+    gPrev = gLo;
   for (let k = 1; k <= scan; k++) {
-    const x = lo + ((hi - lo) * k) / scan;
-    if (g(x) < 0 !== below) {
-      const [a, b] = bisectWhere((t) => g(t) < 0 !== below, prev, x, tol);
+    const x = lo + ((hi - lo) * k) / scan,
+      gx = g(x);
+    if (gx < 0 !== below) {
+      // Oriented so that the bracket's left end is the negative one.
+      const sign = below ? 1 : -1;
+      const [a, b] = closeBracket((t) => sign * g(t), prev, x, sign * gPrev, sign * gx, tol);
       return (a + b) / 2;
     }
     prev = x;
+    gPrev = gx;
   }
   return null;
 }

@@ -11,7 +11,7 @@
 import { cosDeg } from '../../../src/math/angles.ts';
 import { yCoplanar } from './pixel-error.ts';
 import { maxPixelError, nuFromS, type MaxError } from '../../../src/math/maxima.ts';
-import { argmaxAngle, bisectWhere, minimise1D } from '../../../src/math/minimise.ts';
+import { argmaxAngle, bisectWhere, minimise1D } from './minimise.ts';
 import { rmsNodes, rmsOnNodes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from '../../../src/math/validate.ts';
 

@@ -13,7 +13,7 @@ import { lobeWidth } from '../../../src/math/hemisphere.ts';
 import { surfaceGrid, type ErrorSurface } from './pixel-error.ts';
 import type { MaxError } from '../../../src/math/maxima.ts';
 import { maxPixelError } from '../../../src/math/maxima.ts';
-import { bisectWhere } from '../../../src/math/minimise.ts';
+import { bisectWhere } from './minimise.ts';
 import { clampedPow } from '../../../src/math/models.ts';
 import {
   blinnExponentOf,

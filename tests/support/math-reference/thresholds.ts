@@ -10,7 +10,7 @@
  */
 import { errorSurface, surfaceStats, type ErrorSurface } from './pixel-error.ts';
 import { maxPixelError } from '../../../src/math/maxima.ts';
-import { firstCrossing } from '../../../src/math/minimise.ts';
+import { firstCrossing } from './minimise.ts';
 import { exponent, finite, inRange } from '../../../src/math/validate.ts';
 
 /**

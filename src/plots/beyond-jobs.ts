@@ -1,8 +1,9 @@
 /**
- * The slow computations of the beyond-the-paper figures, by name, so that they can run in a Web Worker
+ * The slow computations of the beyond-the-paper figures and of the article's slow live numbers, by name, so that they can run in a Web Worker
  * (beyond-worker.ts) or, without one, on the main thread (beyond-compute.ts). Arguments and results are
  * plain data (structured-cloneable).
  */
+import { liveText } from '../article/live-numbers.ts';
 import { bestFactorCurves } from './best-factor-data.ts';
 import { distanceSweep, finiteSurface } from './distance-data.ts';
 
@@ -11,6 +12,7 @@ const JOBS = {
   bestFactorCurves,
   distanceSweep,
   finiteSurface,
+  liveText,
 } as const;
 
 export type JobName = keyof typeof JOBS;

@@ -6,9 +6,9 @@
  */
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
-import { maxPixelError, nuFromS, type MaxError } from './maxima.ts';
-import { argmaxAngle, bisectWhere, minimise1D } from './minimise.ts';
-import { rmsNodes, rmsOnNodes } from './rms-quadrature.ts';
+import { maxPixelError, meridianAndPlane, nuFromS, type MaxError } from './maxima.ts';
+import { argmaxAngle, bisectWhere, closeBracket, minimiseBySlope } from './minimise.ts';
+import { rmsNodes, rmsOnNodes, rmsSlopes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
 /** The range of f searched by `bestFactor` up to [L,E] = 172°: [1/16, 16] (past it, see factorRange). */
@@ -51,21 +51,37 @@ function maxAbs(leDeg: number, r: number, f: number): number {
   return Math.abs(maxPixelError(leDeg, r, f).value);
 }
 
-/** The crossing of u and v: the least f in [lo, hi] where maxPixelError's extreme is positive (bisection). */
+/**
+ * The crossing of u and v: the least f in [lo, hi] where u ≥ v (maxPixelError's extreme is positive), to
+ * 1e-12·hi. u − v rises with f, so regula falsi (closeBracket) closes in on its zero in a few steps.
+ */
 function crossing(leDeg: number, r: number, lo: number, hi: number): number {
-  if (maxPixelError(leDeg, r, lo).value >= 0) return lo;
-  if (maxPixelError(leDeg, r, hi).value < 0) return hi;
-  return bisectWhere((f) => maxPixelError(leDeg, r, f).value >= 0, lo, hi, 1e-12 * hi)[1];
+  const d = (f: number) => {
+    const { u, v } = meridianAndPlane(leDeg, r, f * r);
+    return u - v;
+  };
+  const dLo = d(lo),
+    dHi = d(hi);
+  if (dLo >= 0) return lo;
+  if (dHi < 0) return hi;
+  return closeBracket(d, lo, hi, dLo, dHi, 1e-12 * hi)[1];
 }
 
 /**
- * The largest f in [lo, hi] whose |maxPixelError| is within 1e-7 (relative) of `level`, by bisection; the
- * tolerance absorbs maxPixelError's own rounding on the plateau (about 1e-9 relative).
+ * The largest f in [lo, hi] whose |maxPixelError| is within 1e-7 (relative) of `level`: steps from lo
+ * growing fourfold until one leaves that level, then bisection to 1e-12·hi; the tolerance absorbs
+ * maxPixelError's own rounding on the plateau (about 1e-9 relative).
  */
 function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: number): number {
   const cap = level * (1 + 1e-7) + 1e-12;
-  if (maxAbs(leDeg, r, hi) <= cap) return hi;
-  return bisectWhere((f) => maxAbs(leDeg, r, f) > cap, lo, hi, 1e-12 * hi)[0];
+  const above = (f: number) => maxAbs(leDeg, r, f) > cap;
+  let a = lo;
+  for (let step = 1e-9 * hi; a < hi; step *= 4) {
+    const b = Math.min(hi, a + step);
+    if (above(b)) return bisectWhere(above, a, b, 1e-12 * hi)[0];
+    a = b;
+  }
+  return hi;
 }
 
 /** The 'max' metric: the crossing of u and v, and the plateau of minimisers that may follow it. */
@@ -79,15 +95,15 @@ function bestForMax(leDeg: number, r: number): BestFactor {
   return { f: fBest, error, fLow: fBest, fHigh: plateauEnd(leDeg, r, fBest, hi, error) };
 }
 
-/** The 'rms' metric: scan and golden section in log f over factorRange, on one rule fine enough for f = 16. */
+/**
+ * The 'rms' metric: the zero of d(∫ Y² dΩ)/d log f by safeguarded Newton steps over factorRange (the RMS is
+ * unimodal in f, tested), on one rule fine enough for f = 16.
+ */
 function bestForRms(leDeg: number, r: number): BestFactor {
   const nodes = rmsNodes(leDeg, r, F_RANGE[1] * r);
-  const g = (lf: number) => rmsOnNodes(nodes, Math.exp(lf) * r);
   const [lo, hi] = factorRange(leDeg).map(Math.log) as [number, number];
-  // 16 scan points over F_RANGE's factor of 256, as many per octave over a wider range.
-  const lf = minimise1D(g, lo, hi, Math.ceil((16 * (hi - lo)) / Math.log(256)), 1e-6);
-  const f = Math.exp(lf);
-  return { f, error: g(lf), fLow: f, fHigh: f };
+  const f = Math.exp(minimiseBySlope((x) => rmsSlopes(nodes, r, x), lo, hi, 1e-9));
+  return { f, error: rmsOnNodes(nodes, f * r), fLow: f, fHigh: f };
 }
 
 /**

@@ -1,0 +1,260 @@
+/**
+ * The floors our libraries set, and how close the site comes to them (issue: speed as ratios, because
+ * absolute times on shared machines swing by 40 % from hour to hour). Builds the bare pages of
+ * tests/bench/floors/ (three.js with one minimal ShaderMaterial drawing three spheres at the lab's canvas
+ * size; Plotly's surface trace with Figure 5's 181 × 181 samples at its graph's size) into a temp folder,
+ * serves them beside the built site, loads them interleaved with ours (a warm-up round, then medians of
+ * RUNS), and prints each ratio beside its budget. "On screen" = the page's `ready` event, then the next
+ * animation frame done, in ms since navigation (performance.now() in the page). Last, a 3 s drag of r (an
+ * input every 16 ms) on the article with Figure 5 on screen, and its longest frame.
+ * Run: npx tsx tests/bench/floors.ts (also part of npm run bench).
+ */
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import type { BrowserContext } from 'playwright-core';
+import { build, preview } from 'vite';
+import { plotlySource } from '../../vite-plugins/plotly-source.ts';
+import { withSite } from './site-server.ts';
+
+const RUNS = 5;
+const FLOORS = join(import.meta.dirname, 'floors');
+const BUDGET = { lab: 1.15, first: 1.2, surface: 1.1, dragMs: 150 };
+
+/**
+ * Records, for every element that fires `ready` (captured on the document), when it did and when the
+ * next animation frame after it was done. The key is the element's data-figure, else "page".
+ */
+const RECORD_READY = `(() => {
+  const seen = {};
+  globalThis.__renhReady = seen;
+  document.addEventListener('ready', (e) => {
+    const el = e.target;
+    const key = (el && el.dataset && el.dataset.figure) || 'page';
+    if (key in seen) return;
+    const t = { ready: performance.now(), frame: 0 };
+    seen[key] = t;
+    requestAnimationFrame(() => setTimeout(() => { t.frame = performance.now(); }, 0));
+  }, true);
+})();`;
+
+/** Builds the floor pages into a temp folder and serves them; returns the base URL and a closer. */
+async function serveFloors(): Promise<{ url: string; close(): Promise<void> }> {
+  const outDir = mkdtempSync(join(tmpdir(), 'renh-floors-'));
+  const config = {
+    root: FLOORS,
+    base: './',
+    configFile: false as const,
+    logLevel: 'warn' as const,
+    plugins: [plotlySource()],
+    build: {
+      outDir,
+      emptyOutDir: true,
+      target: 'es2022',
+      chunkSizeWarningLimit: 5000,
+      rollupOptions: { input: { three: join(FLOORS, 'three.html'), plotly: join(FLOORS, 'plotly.html') } },
+    },
+  };
+  await build(config);
+  const server = await preview({ ...config, preview: { host: '127.0.0.1', port: 0, strictPort: false } });
+  const url = server.resolvedUrls?.local[0];
+  if (!url) throw new Error('vite preview of the floors did not report a URL');
+  return {
+    url,
+    async close() {
+      await server.close();
+      rmSync(outDir, { recursive: true, force: true });
+    },
+  };
+}
+
+/**
+ * Loads `url` in a fresh page; resolves with the on-screen time of `key` (see RECORD_READY; null = the
+ * first [data-figure] whose box meets the viewport at load) and `probe()`'s value.
+ */
+async function onScreen<T = undefined>(
+  context: BrowserContext,
+  url: string,
+  key: string | null,
+  probe?: () => T,
+): Promise<{ ms: number; key: string; probed: T | undefined }> {
+  const page = await context.newPage();
+  try {
+    // tsx compiles the evaluated functions with esbuild's keepNames, which calls a `__name` helper.
+    await page.addInitScript('globalThis.__name = (f) => f;');
+    await page.addInitScript(RECORD_READY);
+    await page.goto(url);
+    // Polled in the page (the site's CSP forbids the string evaluation of page.waitForFunction).
+    const { k, ms } = await page.evaluate(async (want: string | null) => {
+      let k = want;
+      for (const el of want === null ? document.querySelectorAll<HTMLElement>('[data-figure]') : []) {
+        const r = el.getBoundingClientRect();
+        if (r.bottom > 0 && r.top < innerHeight && r.height > 0) {
+          k = el.dataset.figure ?? null;
+          break;
+        }
+      }
+      if (k === null) throw new Error('no figure in view');
+      const seen = (globalThis as unknown as { __renhReady: Record<string, { frame: number }> }).__renhReady;
+      for (const until = performance.now() + 90_000; performance.now() < until;) {
+        const t = seen[k];
+        if (t && t.frame > 0) return { k, ms: t.frame };
+        await new Promise((res) => setTimeout(res, 50));
+      }
+      throw new Error(`${k} not on screen in 90 s`);
+    }, key);
+    const probed = probe ? await page.evaluate(probe) : undefined;
+    return { ms, key: k, probed };
+  } finally {
+    await page.close();
+  }
+}
+
+/** The CSS size of the lab's canvas. */
+function labSize(): [number, number] {
+  const c = document.querySelector('canvas');
+  return [c?.clientWidth ?? 0, c?.clientHeight ?? 0];
+}
+
+/** The CSS size of Figure 5's graph. */
+function surfaceSize(): [number, number] {
+  const g = document.querySelector<HTMLElement>('.figure5 .plot-graph');
+  return [g?.clientWidth ?? 0, g?.clientHeight ?? 0];
+}
+
+const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[xs.length >> 1] as number;
+
+/** Times each pair of pages (ours, its floor) interleaved, RUNS times after a warm-up; returns the medians. */
+async function loads(site: string, floors: string, context: BrowserContext) {
+  const [lw, lh] = (await onScreen(context, `${site}embed.html?fig=lab`, 'page', labSize)).probed ?? [0, 0];
+  const [sw, sh] = (await onScreen(context, `${site}embed.html?fig=surface`, 'page', surfaceSize)).probed ?? [
+    0, 0,
+  ];
+  const first = (await onScreen(context, `${site}index.html`, null)).key;
+  console.log(
+    `  sizes: lab canvas ${lw}×${lh} px, Figure 5 graph ${sw}×${sh} px; the article's first figure in view: ${first}`,
+  );
+  const pages = {
+    lab: () => onScreen(context, `${site}embed.html?fig=lab`, 'page'),
+    three: () => onScreen(context, `${floors}three.html?w=${lw}&h=${lh}`, 'page'),
+    article: () => onScreen(context, `${site}index.html`, first),
+    alone: () => onScreen(context, `${site}embed.html?fig=${first}`, 'page'),
+    surface: () => onScreen(context, `${site}embed.html?fig=surface`, 'page'),
+    plotly: () => onScreen(context, `${floors}plotly.html?w=${sw}&h=${sh}`, 'page'),
+  };
+  const times = Object.fromEntries(Object.keys(pages).map((k) => [k, [] as number[]])) as Record<
+    keyof typeof pages,
+    number[]
+  >;
+  for (const load of Object.values(pages)) await load(); // warm-up: the HTTP cache and V8's code cache
+  for (let run = 0; run < RUNS; run++)
+    for (const [k, load] of Object.entries(pages) as [keyof typeof pages, () => Promise<{ ms: number }>][])
+      times[k].push((await load()).ms);
+  const m = Object.fromEntries(Object.entries(times).map(([k, v]) => [k, median(v)])) as Record<
+    keyof typeof pages,
+    number
+  >;
+  return { m, first };
+}
+
+/**
+ * The article with Figure 5 scrolled into view and drawn: r dragged for 3 s (an input every 16 ms), every
+ * animation frame's interval recorded; then the time until Figure 5 has drawn the final r.
+ */
+async function drag(site: string, context: BrowserContext) {
+  const page = await context.newPage();
+  try {
+    await page.addInitScript('globalThis.__name = (f) => f;');
+    await page.goto(`${site}index.html`);
+    await page.locator('[data-figure="surface"]').scrollIntoViewIfNeeded();
+    await page.waitForSelector('[data-figure="surface"][data-ready="true"]', { timeout: 90_000 });
+    await page.waitForTimeout(3000); // the figures around it mount and settle
+    return await page.evaluate(async (dragMs: number) => {
+      const slider = document.querySelector<HTMLInputElement>('#controls input[type=range][id^="ctl-r-"]');
+      if (!slider) throw new Error('no r slider in #controls');
+      const frame = () => new Promise<number>((res) => requestAnimationFrame(res));
+      const frames: number[] = [];
+      let dragging = true;
+      const watch = (async () => {
+        let last = await frame();
+        while (dragging) {
+          const t = await frame();
+          frames.push(t - last);
+          last = t;
+        }
+      })();
+      let r = Number(slider.value);
+      const start = performance.now();
+      while (performance.now() - start < dragMs) {
+        r += 0.5;
+        slider.value = String(r);
+        slider.dispatchEvent(new Event('input', { bubbles: true }));
+        await new Promise((res) => setTimeout(res, 16));
+      }
+      dragging = false;
+      await watch;
+      const end = performance.now();
+      const fig = document.querySelector<HTMLElement>('[data-figure="surface"] .figure5');
+      await new Promise<void>((res) => {
+        setTimeout(res, 30_000);
+        const on = (e: Event) => {
+          if ((e as CustomEvent<{ r: number }>).detail.r !== r) return;
+          fig?.removeEventListener('figure-drawn', on);
+          res();
+        };
+        fig?.addEventListener('figure-drawn', on);
+      });
+      const sorted = [...frames].sort((a, b) => a - b);
+      return {
+        max: sorted[sorted.length - 1] ?? NaN,
+        p95: sorted[Math.ceil(0.95 * sorted.length) - 1] ?? NaN,
+        frames: frames.length,
+        settledMs: performance.now() - end,
+      };
+    }, 3000);
+  } finally {
+    await page.close();
+  }
+}
+
+/** Runs the floors benchmark and prints it; returns whether every ratio held its budget. */
+export async function benchFloors(): Promise<boolean> {
+  const floors = await serveFloors();
+  try {
+    return await withSite(async (site, browser) => {
+      const { m, first } = await loads(site, floors.url, browser.context);
+      const d = await drag(site, browser.context);
+      const ms = (v: number) => `${v.toFixed(0)} ms`;
+      const checks: [boolean, string][] = [
+        [
+          m.lab / m.three <= BUDGET.lab,
+          `lab alone vs bare three.js: ${(m.lab / m.three).toFixed(2)}× (${ms(m.lab)} vs ${ms(m.three)}; budget ≤ ${BUDGET.lab}×)`,
+        ],
+        [
+          m.article / m.alone <= BUDGET.first,
+          `the article's first figure (${first}) vs it alone in the embed page: ${(m.article / m.alone).toFixed(2)}× (${ms(m.article)} vs ${ms(m.alone)}; budget ≤ ${BUDGET.first}×)`,
+        ],
+        [
+          m.surface / m.plotly <= BUDGET.surface,
+          `Figure 5 alone vs Plotly's bare surface: ${(m.surface / m.plotly).toFixed(2)}× (${ms(m.surface)} vs ${ms(m.plotly)}; budget ≤ ${BUDGET.surface}×)`,
+        ],
+        [
+          d.max <= BUDGET.dragMs,
+          `longest frame dragging r for 3 s with Figure 5 on screen: ${ms(d.max)} (p95 ${ms(d.p95)}, ${d.frames} frames; budget ≤ ${BUDGET.dragMs} ms)`,
+        ],
+      ];
+      for (const [pass, text] of checks) console.log(`${pass ? 'PASS' : 'FAIL'}  ${text}`);
+      console.log(
+        `      on screen = ready + the next frame, medians of ${RUNS} interleaved loads; Figure 5 drew the final r ${ms(d.settledMs)} after the drag`,
+      );
+      return checks.every(([pass]) => pass);
+    });
+  } finally {
+    await floors.close();
+  }
+}
+
+if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
+  process.exitCode = (await benchFloors()) ? 0 : 1;
+}

@@ -1,0 +1,24 @@
+/**
+ * Figure 5's floor (npm run bench, floors.ts): Plotly's own surface trace, from the plotly.js modules the
+ * site uses (core + surface), drawing the same 181 × 181 samples as Figure 5 at the default settings, in
+ * a graph of the size `?w=&h=` (CSS px) Figure 5's graph has, with Plotly's default layout. The root gets
+ * data-ready and a `ready` event once Plotly.react resolves, as the embed page's does.
+ */
+import Plotly from 'plotly.js/lib/core';
+import surface from 'plotly.js/lib/surface';
+import { computeSurface, surfaceArrays } from '../../../src/plots/surface-data.ts';
+import { defaultState } from '../../../src/state/params.ts';
+
+Plotly.register([surface]);
+const q = new URLSearchParams(location.search);
+const width = Number(q.get('w')) || 640,
+  height = Number(q.get('h')) || 480;
+const s = defaultState();
+const { x, y, z } = surfaceArrays(computeSurface({ le: s.le, r: s.r, f: s.f, cutoff: s.cutoff }));
+const gd = document.getElementById('gd') as HTMLElement;
+// The site's WebGL pixel ratio (plots/plotly.ts), so both draw as many pixels.
+const plotGlPixelRatio = Math.min(2, Math.max(1, devicePixelRatio || 1));
+void Plotly.react(gd, [{ type: 'surface', x, y, z }], { width, height }, { plotGlPixelRatio }).then(() => {
+  document.documentElement.dataset.ready = 'true';
+  document.documentElement.dispatchEvent(new CustomEvent('ready', { bubbles: true }));
+});

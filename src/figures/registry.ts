@@ -4,7 +4,7 @@
  * read these rows. Loaders are dynamic imports, so this file imports no view.
  */
 import type { ParamName } from '../state/params.ts';
-import { hasWebGL2, NO_WEBGL } from '../ui/webgl.ts';
+import { NO_WEBGL } from '../ui/webgl.ts';
 import type { MountFigure } from './contract.ts';
 import { FIGURE_NAMES, type FigureName } from './names.ts';
 
@@ -27,11 +27,12 @@ type CpuMount =
 
 /**
  * A WebGL 2 figure's loader, falling back to its CPU drawing (scene/cpu-figures.ts) where the browser has
- * no WebGL 2 or refuses this figure its context (the probe can succeed while a later context fails).
+ * no WebGL 2 or refuses this figure its context. No probe context is made first: on software WebGL a
+ * context costs tens of ms before the figure's first frame, and the figure's own context answers the same.
  */
 const orCpu = (gl: () => Promise<MountFigure>, cpu: CpuMount) => async (): Promise<MountFigure> => {
   const onCpu = () => import('../scene/cpu-figures.ts').then((m) => m[cpu]);
-  if (!hasWebGL2()) return onCpu();
+  if (typeof WebGL2RenderingContext === 'undefined') return onCpu();
   const mount = await gl();
   // The mounts throw synchronously when createRenderer does, before touching the page.
   return async (root, store) => {

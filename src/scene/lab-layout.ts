@@ -22,7 +22,10 @@ export interface LabLayout {
   dispose(): void;
 }
 
-/** What the layout holds: the WebGL lab has the lobe menu, the hint and hover; the CPU lab only the light. */
+/**
+ * What the layout holds: the WebGL lab has the lobe menu, the hint and hover, and sets its legend for the
+ * lobes shown (setLegend); the CPU lab only the light, and the paper's legend from the start.
+ */
 export interface LabLayoutOptions {
   interactive: boolean;
 }
@@ -73,7 +76,7 @@ export function createLabLayout(
       'Drag on a sphere to move the light: the highlight follows the pointer. Hover to read that pixel.';
   }
   const readout: HTMLElement = document.createElement('div');
-  let legend: HTMLElement = errorLegend();
+  let legend: HTMLElement = o.interactive ? document.createElement('div') : errorLegend();
   const below = document.createElement('div');
   below.className = 'lab-below';
   below.append(readout, settings, legend);

@@ -102,9 +102,9 @@ class LabSpheres {
   }
 }
 
-/** The lab's texts and readout: titles, caption, legend and the hovered pixel's values. */
+/** The lab's texts and readout: titles, caption, legend and the hovered pixel's values (built by setLobe). */
 function labText(layout: LabLayout, spheres: LabSpheres) {
-  let readout = createReadout(readoutRows(spheres.lobe));
+  let readout: ReturnType<typeof createReadout> | null = null;
   let hovered: SphereHit | null = null;
   return {
     /** The readout's rows and the legend for the lobes shown. */
@@ -123,13 +123,13 @@ function labText(layout: LabLayout, spheres: LabSpheres) {
       layout.caption.textContent = text ?? '';
       if (!hovered) return;
       const v = labValues(hovered, sphereLighting(s), spheres.lobe, 1 / peakOfNormalizedLobes(s.r, s.f));
-      readout.show(v);
+      readout?.show(v);
       setHover({ phiDeg: v.phiDeg, thetaDeg: v.thetaDeg, source: 'sphere' });
     },
     hover(hit: SphereHit | null) {
       hovered = hit;
       if (!hit) {
-        readout.show(null);
+        readout?.show(null);
         setHover(null);
       }
     },

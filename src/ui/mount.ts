@@ -54,9 +54,11 @@ export async function mountFigure(
   const row = figureRow(name);
   const follows = new Set<ParamName>([...row.follows, 'theme']);
   let view: FigureView | null = null;
+  // The module is asked for first, so that it loads while the text alternative is computed.
+  const loading = row.load();
   describe(el, name, store);
   try {
-    const mount = await row.load();
+    const mount = await loading;
     const before = store.get();
     view = await mount(el, store);
     follow(el, view, follows, store);

@@ -172,22 +172,26 @@ export const mountBestF: MountFigure = (root, store): Promise<FigureView> => {
     'and with f = 4 (dashed), and the limit’s. Diamonds: the page’s [L,E] and r. At [L,E] = 180° every f ' +
     'ties (Y = 255 at the grazing normal).';
   shell.status.textContent = 'Computing the curves…';
-  return runPlotFigure(shell, async () => {
-    const all = await loadCurves();
-    const s = store.get(),
-      colors = plotColors(shell.figure);
-    const p = bestFactorAt(s.le, s.r);
-    const traces = [
-      ...all.flatMap((c, k) => curveTraces(c, COLORS[k] as string, SYMBOLS[k] as string)),
-      ...referenceTraces(s, p, colors),
-    ];
-    const layout = twoPanelLayout(colors, ['Best factor f*', 'Largest |Y| (pixel levels)'], {
-      xaxis: axis('[L,E] (°)', colors, LE_AXIS),
-      yaxis: axis('f*', colors, { rangemode: 'tozero' }),
-      xaxis2: axis('[L,E] (°)', colors, LE_AXIS),
-      yaxis2: axis('max |Y|', colors, { rangemode: 'tozero' }),
-    });
-    shell.status.textContent = statusText(s, p);
-    return { traces, layout: { ...layout, uirevision: 'bestf' } };
-  });
+  return runPlotFigure(
+    shell,
+    async () => {
+      const all = await loadCurves();
+      const s = store.get(),
+        colors = plotColors(shell.figure);
+      const p = bestFactorAt(s.le, s.r);
+      const traces = [
+        ...all.flatMap((c, k) => curveTraces(c, COLORS[k] as string, SYMBOLS[k] as string)),
+        ...referenceTraces(s, p, colors),
+      ];
+      const layout = twoPanelLayout(colors, ['Best factor f*', 'Largest |Y| (pixel levels)'], {
+        xaxis: axis('[L,E] (°)', colors, LE_AXIS),
+        yaxis: axis('f*', colors, { rangemode: 'tozero' }),
+        xaxis2: axis('[L,E] (°)', colors, LE_AXIS),
+        yaxis2: axis('max |Y|', colors, { rangemode: 'tozero' }),
+      });
+      shell.status.textContent = statusText(s, p);
+      return { traces, layout: { ...layout, uirevision: 'bestf' } };
+    },
+    true,
+  );
 };

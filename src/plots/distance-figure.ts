@@ -6,10 +6,11 @@ import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../figures/contract.ts';
 import type { ParamName } from '../state/params.ts';
 import { errorMessage } from '../ui/format.ts';
+import { updatingMark } from '../ui/figure-shell.ts';
 import { showMessage } from '../ui/message.ts';
 import { Cancelled, createCompute } from './beyond-compute.ts';
 import { axis, COLORS, panelTitle } from './plot-layout.ts';
-import { DRAG_PACING, plotShell } from './plot-shell.ts';
+import { plotShell, settlePacing } from './plot-shell.ts';
 import {
   finiteParams,
   SWEEP,
@@ -247,8 +248,10 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     shell.status.textContent = '';
     showMessage(shell.graphs[0] as HTMLElement, `This figure could not be drawn: ${errorMessage(err)}`);
   };
-  const sweepRunner = createRedrawRunner(drawSweep, onError, DRAG_PACING);
-  const surfaceRunner = createRedrawRunner(drawSurface, onError, DRAG_PACING);
+  // Both wait for a dragged control to settle, under one "updating" mark.
+  const mark = updatingMark(shell.figure);
+  const sweepRunner = createRedrawRunner(drawSweep, onError, settlePacing(mark));
+  const surfaceRunner = createRedrawRunner(drawSurface, onError, settlePacing(mark));
   /** Stops both runners and frees the plots. */
   const stop = () => {
     for (const r of [sweepRunner, surfaceRunner]) r.dispose();

@@ -10,6 +10,7 @@ import type { Store } from '../state/store.ts';
 import { getHover, onHover, setHover, type HoverNormal } from '../ui/hover.ts';
 import { errorMessage, fmt } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
+import { updatingMark } from '../ui/figure-shell.ts';
 import {
   extremeLabel,
   heatmapLayout,
@@ -21,7 +22,7 @@ import {
 import { createRedrawRunner } from './redraw-runner.ts';
 import { hasWebGL } from '../ui/webgl.ts';
 import { loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
-import { plotShell } from './plot-shell.ts';
+import { plotShell, settlePacing } from './plot-shell.ts';
 import {
   computeSurface,
   errorAt,
@@ -42,11 +43,9 @@ const NARROW_PX = 480;
 
 /**
  * A surface redraw costs a few hundred ms of main-thread time on software WebGL (Plotly's GL work cannot
- * move to a worker; computing the surface takes 1–3 ms). So while a slider is dragged the surface redraws
- * when it pauses for 150 ms, or every 750 ms, and the spheres keep the frames in between.
+ * move to a worker; computing the surface takes 1–3 ms), one long frame: so while a slider is dragged the
+ * surface waits until it settles (settlePacing), marked as updating, and the spheres keep every frame.
  */
-const PACING = { quietMs: 150, maxWaitMs: 750 };
-
 /** The next animation frame: Plotly's WebGL scene draws there, after Plotly.react resolves. */
 function nextFrame(): Promise<void> {
   return new Promise((resolve) => requestAnimationFrame(() => resolve()));
@@ -239,7 +238,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       showMessage(ui.gd, `Figure 5 could not be drawn: ${errorMessage(err)}`);
       runner.dispose();
     },
-    PACING,
+    settlePacing(updatingMark(ui.figure)),
   );
   // The figure redraws when its width crosses NARROW_PX, as a phone turns or an embedding frame resizes.
   const widths = new ResizeObserver(() => {

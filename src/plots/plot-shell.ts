@@ -2,19 +2,23 @@
 import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView } from '../figures/contract.ts';
 import { errorMessage } from '../ui/format.ts';
-import { figureShell, type FigureShell } from '../ui/figure-shell.ts';
+import { figureShell, updatingMark, type FigureShell } from '../ui/figure-shell.ts';
 import { showMessage } from '../ui/message.ts';
-import { createRedrawRunner } from './redraw-runner.ts';
+import { createRedrawRunner, type Pacing } from './redraw-runner.ts';
 import { loadPlotly, plotConfig, purgePlot } from './plotly.ts';
 import './plots.css';
 import './beyond.css';
 
 /**
- * How the figures' redraws are paced while a slider is dragged (createRedrawRunner's pacing): a Plotly
- * redraw costs 50–200 ms of main thread on these machines, so during a drag they wait for a pause of
- * 120 ms, or redraw every 600 ms, and leave the frames in between to the spheres (as Figure 5 does).
+ * How an expensive figure's redraws are paced while a slider is dragged (createRedrawRunner's pacing):
+ * Figure 5's WebGL surface, the distance sweep and the best-factor curves each cost one long frame or
+ * more, so during a drag they wait until the control settles (no input for 150 ms) and are marked as
+ * updating meanwhile (updatingMark). The cheap views (the spheres, the readouts, the small 2-D plots)
+ * follow the drag live.
  */
-export const DRAG_PACING = { quietMs: 120, maxWaitMs: 600 };
+export function settlePacing(mark: (on: boolean) => void): Pacing {
+  return { quietMs: 150, maxWaitMs: Infinity, onWaiting: mark };
+}
 
 /** A plot figure's elements: the graph divs, a status line for slow work, and the caption. */
 export interface PlotShell extends FigureShell {
@@ -34,10 +38,14 @@ export function plotShell(root: HTMLElement, className: string, graphs: readonly
   return { ...figureShell(root, `plot-figure ${className}`, gds, 'plot-readout'), graphs: gds };
 }
 
-/** Draws `figure()` in the shell's one graph, and again (paced) on every update. */
+/**
+ * Draws `figure()` in the shell's one graph, and again on every update: live (one draw at a time, of the
+ * newest state), or, for an expensive figure (`settle`), once a dragged control settles (settlePacing).
+ */
 export async function runPlotFigure(
   shell: PlotShell,
   figure: () => Promise<{ traces: Trace[]; layout: Layout }> | { traces: Trace[]; layout: Layout },
+  settle = false,
 ): Promise<FigureView> {
   const gd = shell.graphs[0] as HTMLElement;
   let Plotly: PlotlyStatic | null = null,
@@ -58,7 +66,7 @@ export async function runPlotFigure(
       showMessage(gd, `This figure could not be drawn: ${errorMessage(err)}`);
       runner.dispose();
     },
-    DRAG_PACING,
+    settle ? settlePacing(updatingMark(shell.figure)) : undefined,
   );
   runner.request();
   await runner.idle();

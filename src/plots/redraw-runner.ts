@@ -3,7 +3,9 @@
  * any number of requests become one more draw, which reads the newest state when it starts. So a dragged
  * slider never queues a backlog of stale Plotly updates. With `pacing`, the draws of a drag (requests
  * closer than `quietMs` to the previous one or to the end of the last draw) also wait for a pause, at
- * most `maxWaitMs` after the last draw, so that a slow plot leaves the frames in between to other views.
+ * most `maxWaitMs` after the last draw (Infinity: until the drag settles), so that a slow plot leaves the
+ * frames in between to other views; `onWaiting` hears when such a wait starts and when the draw that
+ * ends it is done (the figure marks itself as updating meanwhile).
  */
 
 /** A runner of `draw`: `request` asks for a draw, `idle` resolves once no draw is running or pending. */
@@ -17,6 +19,8 @@ export interface RedrawRunner {
 export interface Pacing {
   quietMs: number;
   maxWaitMs: number;
+  /** Called with true when a draw is held back for a pause, and with false once no draw is pending. */
+  onWaiting?: (waiting: boolean) => void;
   now?: () => number;
   sleep?: (ms: number) => Promise<void>;
 }
@@ -32,7 +36,8 @@ export function createRedrawRunner(
   let busy = false,
     dirty = false,
     disposed = false,
-    burst = false;
+    burst = false,
+    waiting = false;
   let lastRequest = -Infinity,
     lastDraw = -Infinity;
   let waiters: (() => void)[] = [];
@@ -66,6 +71,10 @@ export function createRedrawRunner(
       lastDraw = now();
     }
     busy = false;
+    if (waiting) {
+      waiting = false;
+      if (!disposed) pacing?.onWaiting?.(false);
+    }
     settle();
   };
   return {
@@ -75,6 +84,10 @@ export function createRedrawRunner(
       // Part of a drag: close to the previous request, or to the end of the last draw (input that queued
       // up while a draw held the main thread arrives just after it).
       if (pacing && (t - lastRequest < pacing.quietMs || busy || t - lastDraw < pacing.quietMs)) burst = true;
+      if (burst && !waiting) {
+        waiting = true;
+        pacing?.onWaiting?.(true);
+      }
       lastRequest = t;
       dirty = true;
       if (!busy) void loop();

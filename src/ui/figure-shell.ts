@@ -26,3 +26,29 @@ export function figureShell(
   root.append(figure);
   return { figure, status, caption };
 }
+
+/**
+ * A figure's "updating" mark, for redraws held back until a dragged control settles: while any holder
+ * has it on (calls with true and false come in pairs), the figure has aria-busy="true" and a short
+ * role="status" line over its top corner (absolutely placed, so the page does not move under the pointer).
+ */
+export function updatingMark(
+  figure: HTMLElement,
+  text = 'Updating when the control settles…',
+): (on: boolean) => void {
+  const note = document.createElement('p');
+  note.className = 'figure-updating';
+  note.setAttribute('role', 'status');
+  note.textContent = text;
+  let holders = 0;
+  return (on) => {
+    holders = Math.max(0, holders + (on ? 1 : -1));
+    if (holders > 0) {
+      figure.setAttribute('aria-busy', 'true');
+      if (!note.isConnected) figure.prepend(note);
+    } else {
+      figure.removeAttribute('aria-busy');
+      note.remove();
+    }
+  };
+}

@@ -89,4 +89,44 @@ describe('createRedrawRunner (busy flag merging requests)', () => {
     await runner.idle();
     expect(drawsAt.at(-1)).toBe(5000);
   });
+
+  it('with maxWaitMs Infinity, a drag draws once, after it settles, and says it is waiting meanwhile', async () => {
+    let t = 0;
+    const drawsAt: number[] = [];
+    const waiting: [number, boolean][] = [];
+    const sleepers: { until: number; wake: () => void }[] = [];
+    const runner = createRedrawRunner(
+      () => Promise.resolve(void drawsAt.push(t)),
+      () => {},
+      {
+        quietMs: 150,
+        maxWaitMs: Infinity,
+        onWaiting: (w) => waiting.push([t, w]),
+        now: () => t,
+        sleep: (ms) => new Promise<void>((wake) => sleepers.push({ until: t + ms, wake })),
+      },
+    );
+    t = 1000;
+    runner.request();
+    await runner.idle();
+    expect(waiting).toEqual([]); // a lone change draws at once, unmarked
+    // A drag: a request every 16 ms for 3 s; the clock runs, the runner's sleeps wake when due.
+    for (t = 1016; t <= 4000; t += 16) {
+      runner.request();
+      for (const s of sleepers.splice(0))
+        if (s.until <= t) s.wake();
+        else sleepers.push(s);
+      await tick();
+    }
+    expect(drawsAt).toEqual([1000]); // nothing drawn during the drag
+    t = 4000 + 150;
+    for (const s of sleepers.splice(0)) s.wake();
+    await tick();
+    for (const s of sleepers.splice(0)) s.wake();
+    await runner.idle();
+    expect(drawsAt).toHaveLength(2);
+    expect(drawsAt[1]).toBeGreaterThanOrEqual(4000 + 150 - 16);
+    expect(waiting.map(([, w]) => w)).toEqual([true, false]);
+    expect(waiting[0]?.[0]).toBe(1016);
+  });
 });

@@ -1,0 +1,84 @@
+/**
+ * Dragging a control on the article: Figure 5's surface is held back while r is dragged, marked as
+ * updating (aria-busy="true" and a role="status" line), and once the control settles its drawing is
+ * exactly a fresh load's at the final value.
+ */
+import type { Page } from 'playwright-core';
+import { expect, inject } from 'vitest';
+import { it } from '../support/page.ts';
+
+/** The z rows of Figure 5's surface trace, as Plotly holds them. */
+function surfaceZ(page: Page): Promise<number[][]> {
+  return page.evaluate(() => {
+    const gd = document.querySelector('.figure5 .js-plotly-plot') as unknown as {
+      data: { type: string; z: number[][] }[];
+    };
+    const t = gd.data.find((d) => d.type === 'surface');
+    if (!t) throw new Error('no surface trace');
+    return t.z.map((row) => Array.from(row));
+  });
+}
+
+it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fresh load at the final r', async ({
+  page,
+}) => {
+  const base = inject('baseUrl');
+  await page.goto(new URL('index.html', base).href);
+  await page.locator('[data-figure="surface"]').scrollIntoViewIfNeeded();
+  await page.waitForSelector('[data-figure="surface"][data-ready="true"]', { timeout: 90_000 });
+  const drag = await page.evaluate(async () => {
+    const slider = document.querySelector<HTMLInputElement>('#controls input[type=range][id^="ctl-r-"]');
+    const fig = document.querySelector<HTMLElement>('[data-figure="surface"] .figure5');
+    if (!slider || !fig) throw new Error('no r slider or no Figure 5');
+    const marks: { busy: string | null; status: string }[] = [];
+    const watch = new MutationObserver(() =>
+      marks.push({
+        busy: fig.getAttribute('aria-busy'),
+        status: fig.querySelector('.figure-updating[role="status"]')?.textContent ?? '',
+      }),
+    );
+    watch.observe(fig, { attributes: true, attributeFilter: ['aria-busy'] });
+    let r = Number(slider.value);
+    const settled = (final: number) =>
+      new Promise<void>((resolve) => {
+        const on = (e: Event) => {
+          if ((e as CustomEvent<{ r: number }>).detail.r !== final) return;
+          fig.removeEventListener('figure-drawn', on);
+          resolve();
+        };
+        fig.addEventListener('figure-drawn', on);
+      });
+    let done: Promise<void> = Promise.resolve();
+    for (let k = 0; k < 40; k++) {
+      r += 0.5;
+      done = settled(r);
+      slider.value = String(r);
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      await new Promise((res) => setTimeout(res, 16));
+    }
+    await done;
+    // The mark comes off when the runner finishes the draw, just after its figure-drawn event.
+    await new Promise((res) => setTimeout(res, 50));
+    watch.disconnect();
+    return {
+      r,
+      marks,
+      busyAfter: fig.getAttribute('aria-busy'),
+      noteAfter: fig.querySelectorAll('.figure-updating').length,
+    };
+  });
+  // Marked while held back, with a short status text; unmarked once drawn.
+  const on = drag.marks.find((m) => m.busy === 'true');
+  expect(on?.status).toMatch(/updating/i);
+  expect(drag.marks.at(-1)?.busy).toBeNull();
+  expect(drag.busyAfter).toBeNull();
+  expect(drag.noteAfter).toBe(0);
+  expect(drag.r).toBe(30);
+  const dragged = await surfaceZ(page);
+
+  await page.goto(new URL(`embed.html?fig=surface&r=${drag.r}`, base).href);
+  await page.waitForSelector('#figure[data-ready="true"]', { timeout: 90_000 });
+  const fresh = await surfaceZ(page);
+  expect(dragged).toHaveLength(181);
+  expect(dragged).toEqual(fresh);
+}, 300_000);

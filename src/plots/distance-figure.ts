@@ -184,18 +184,18 @@ const CAPTION =
   'error surface with the eye at the page’s eye distance (and the point light, when the page has one); ' +
   'normals the eye cannot see (N_z < 1/d) are left at 0. Both are computed in the background.';
 
-/** The figure's shell: the sweep, the status line, the surface and the caption. */
+/** The figure's shell: the sweep, the status line, the surface, the caption, and one "updating" mark for both graphs. */
 function distanceShell(root: HTMLElement) {
   const shell = plotShell(root, 'distance-figure', ['distance-sweep', 'distance-surface']);
   const [sweepGd, surfaceGd] = shell.graphs as [HTMLElement, HTMLElement];
   surfaceGd.before(shell.status);
   shell.caption.textContent = CAPTION;
-  return { shell, sweepGd, surfaceGd };
+  return { shell, sweepGd, surfaceGd, mark: updatingMark(shell.figure) };
 }
 
 /** fig=distance: the largest error against d for the eye and for a point light, and the finite surface. */
 export const mountDistance: MountFigure = async (root, store): Promise<FigureView> => {
-  const { shell, sweepGd, surfaceGd } = distanceShell(root);
+  const { shell, sweepGd, surfaceGd, mark } = distanceShell(root);
   const [sweeps, surfaces] = [createCompute(), createCompute()];
   let Plotly: PlotlyStatic | null = null,
     sweepKey = '',
@@ -248,8 +248,6 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     shell.status.textContent = '';
     showMessage(shell.graphs[0] as HTMLElement, `This figure could not be drawn: ${errorMessage(err)}`);
   };
-  // Both wait for a dragged control to settle, under one "updating" mark.
-  const mark = updatingMark(shell.figure);
   const sweepRunner = createRedrawRunner(drawSweep, onError, settlePacing(mark));
   const surfaceRunner = createRedrawRunner(drawSurface, onError, settlePacing(mark));
   /** Stops both runners and frees the plots. */

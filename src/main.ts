@@ -1,19 +1,19 @@
 /**
  * The article's entry: one state for the page, read from the URL and written back to it; the shared
  * controls, the scrubbable and live numbers of the prose, and every figure mounted lazily from its
- * [data-figure] placeholder.
+ * [data-figure] placeholder, the first one in view first (article/mount-order.ts).
  */
 import 'katex/dist/katex.min.css';
 import './styles.css';
 import { renderEmbedDocs } from './article/embed-docs.ts';
 import { bindLiveNumbers } from './article/live.ts';
+import { mountInOrder } from './article/mount-order.ts';
 import { bindScrubs } from './article/scrub.ts';
 import { figureRow, isFigureName } from './figures/registry.ts';
 import { defaultState, type ParamName } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
-import { mountAll } from './ui/mount.ts';
 import { showUrlNotes } from './ui/url-note.ts';
 
 /** The shared controls beside the article (fig, size and model belong to single embedded figures). */
@@ -51,10 +51,12 @@ document.getElementById('controls')?.append(createControls(CONTROL_PARAMS, store
 const urlNotes = document.getElementById('url-notes');
 if (urlNotes) showUrlNotes(urlNotes, notes);
 bindScrubs(document, store);
-const docs = document.getElementById('embed-docs');
-if (docs) renderEmbedDocs(docs);
-bindLiveNumbers(document, store);
 store.subscribe((s) =>
   history.replaceState(null, '', `${location.pathname}${formatParams(s, PAGE_PARAMS)}${location.hash}`),
 );
-mountAll(document, store);
+// The first figure in view first; the prose's live numbers and the embedding guide once it is on screen.
+mountInOrder(document, store, () => {
+  const docs = document.getElementById('embed-docs');
+  if (docs) renderEmbedDocs(docs);
+  bindLiveNumbers(document, store);
+});

@@ -1,10 +1,10 @@
 /**
- * Mounts figures into a page: each element with data-figure="NAME" gets that figure, loaded when it
- * first scrolls near the viewport, then kept in step with the store through the parameters its registry
- * row follows. The element gets data-ready="true" once drawn, or a clear message in its place.
+ * Mounts a figure into a page element (the embed page's, or an article's [data-figure] placeholder, in
+ * the order article/mount-order.ts sets), then keeps it in step with the store through the parameters its
+ * registry row follows. The element gets data-ready="true" once drawn, or a clear message in its place.
  */
 import type { FigureView } from '../figures/contract.ts';
-import { figureRow, isFigureName, type FigureName } from '../figures/registry.ts';
+import { figureRow, type FigureName } from '../figures/registry.ts';
 import type { ParamName, State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { describeFigure } from './describe.ts';
@@ -74,27 +74,4 @@ export async function mountFigure(
   }
   markReady(el);
   return view;
-}
-
-/** Mounts every [data-figure] element under `root` lazily, as it comes within a screen of the viewport. */
-export function mountAll(root: ParentNode, store: Store): void {
-  const pending = new Map<Element, FigureName>();
-  for (const el of root.querySelectorAll<HTMLElement>('[data-figure]')) {
-    const name = el.dataset.figure ?? '';
-    if (isFigureName(name)) pending.set(el, name);
-    else showMessage(el, `Unknown figure "${name}".`);
-  }
-  const io = new IntersectionObserver(
-    (entries) => {
-      for (const e of entries) {
-        const name = pending.get(e.target);
-        if (!e.isIntersecting || name === undefined) continue;
-        pending.delete(e.target);
-        io.unobserve(e.target);
-        void mountFigure(e.target as HTMLElement, name, store);
-      }
-    },
-    { rootMargin: '100% 0px' },
-  );
-  for (const el of pending.keys()) io.observe(el);
 }

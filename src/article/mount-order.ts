@@ -1,0 +1,72 @@
+/**
+ * The order in which the article starts: the first figure in view is mounted at once and alone; once it
+ * is on screen (drawn, and the next frame done), the rest of the start-up runs (`afterFirst`), and the
+ * other figures mount as they come within a screen of the viewport, one at a time, nearest first. So
+ * nothing (near figures, Plotly's load, live numbers) competes with the figure the reader sees.
+ */
+import { isFigureName, type FigureName } from '../figures/registry.ts';
+import type { Store } from '../state/store.ts';
+import { showMessage } from '../ui/message.ts';
+import { mountFigure } from '../ui/mount.ts';
+
+/** How near the viewport a figure starts to load: a screen above or below it. */
+const NEAR = '100% 0px';
+
+/** The distance (CSS px) from the viewport to `el`'s box; 0 when they meet. */
+function distance(el: Element): number {
+  const r = el.getBoundingClientRect();
+  return r.bottom < 0 ? -r.bottom : r.top > innerHeight ? r.top - innerHeight : 0;
+}
+
+/** The next animation frame done (the figure's first frame presented). */
+const frameDone = () => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+
+/** The [data-figure] elements under `root` with known names; unknown names get a message in place. */
+function figuresUnder(root: ParentNode): Map<HTMLElement, FigureName> {
+  const figures = new Map<HTMLElement, FigureName>();
+  for (const el of root.querySelectorAll<HTMLElement>('[data-figure]')) {
+    const name = el.dataset.figure ?? '';
+    if (isFigureName(name)) figures.set(el, name);
+    else showMessage(el, `Unknown figure "${name}".`);
+  }
+  return figures;
+}
+
+/** Mounts the figures under `root` in the article's order (see the file's header); `afterFirst` runs once. */
+export function mountInOrder(root: ParentNode, store: Store, afterFirst: () => void): void {
+  const figures = figuresUnder(root);
+  const near = new Set<HTMLElement>();
+  let running = false;
+  /** Mounts the figures that came near, nearest the viewport first, each after the previous is drawn. */
+  const pump = async () => {
+    if (running) return;
+    running = true;
+    while (near.size > 0) {
+      const el = [...near].reduce((a, b) => (distance(b) < distance(a) ? b : a));
+      near.delete(el);
+      await mountFigure(el, figures.get(el) as FigureName, store);
+    }
+    running = false;
+  };
+  const io = new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) {
+        if (!e.isIntersecting) continue;
+        io.unobserve(e.target);
+        near.add(e.target as HTMLElement);
+      }
+      void pump();
+    },
+    { rootMargin: NEAR },
+  );
+  const first = [...figures.keys()].find((el) => distance(el) === 0 && el.getBoundingClientRect().height > 0);
+  const rest = () => {
+    afterFirst();
+    for (const el of figures.keys()) if (el !== first) io.observe(el);
+  };
+  if (first === undefined) rest();
+  else
+    void mountFigure(first, figures.get(first) as FigureName, store)
+      .then(frameDone)
+      .then(rest);
+}

@@ -184,7 +184,17 @@ async function drag(site: string, context: BrowserContext) {
           last = t;
         }
       })();
-      let r = Number(slider.value);
+      // Figure 5's redraws, counted from the start (the settled one may come before the drag loop ends).
+      const fig = document.querySelector<HTMLElement>('[data-figure="surface"] .figure5');
+      let r = Number(slider.value),
+        draws = 0,
+        drawnR = NaN,
+        drawnAt = NaN;
+      fig?.addEventListener('figure-drawn', (e) => {
+        draws++;
+        drawnR = (e as CustomEvent<{ r: number }>).detail.r;
+        drawnAt = performance.now();
+      });
       const start = performance.now();
       while (performance.now() - start < dragMs) {
         r += 0.5;
@@ -192,25 +202,19 @@ async function drag(site: string, context: BrowserContext) {
         slider.dispatchEvent(new Event('input', { bubbles: true }));
         await new Promise((res) => setTimeout(res, 16));
       }
+      const end = performance.now();
+      const duringDrag = draws;
       dragging = false;
       await watch;
-      const end = performance.now();
-      const fig = document.querySelector<HTMLElement>('[data-figure="surface"] .figure5');
-      await new Promise<void>((res) => {
-        setTimeout(res, 30_000);
-        const on = (e: Event) => {
-          if ((e as CustomEvent<{ r: number }>).detail.r !== r) return;
-          fig?.removeEventListener('figure-drawn', on);
-          res();
-        };
-        fig?.addEventListener('figure-drawn', on);
-      });
+      for (const until = end + 60_000; drawnR !== r && performance.now() < until;)
+        await new Promise((res) => setTimeout(res, 20));
       const sorted = [...frames].sort((a, b) => a - b);
       return {
         max: sorted[sorted.length - 1] ?? NaN,
         p95: sorted[Math.ceil(0.95 * sorted.length) - 1] ?? NaN,
         frames: frames.length,
-        settledMs: performance.now() - end,
+        duringDrag,
+        settledMs: drawnR === r ? drawnAt - end : NaN,
       };
     }, 3000);
   } finally {
@@ -246,7 +250,7 @@ export async function benchFloors(): Promise<boolean> {
       ];
       for (const [pass, text] of checks) console.log(`${pass ? 'PASS' : 'FAIL'}  ${text}`);
       console.log(
-        `      on screen = ready + the next frame, medians of ${RUNS} interleaved loads; Figure 5 drew the final r ${ms(d.settledMs)} after the drag`,
+        `      on screen = ready + the next frame, medians of ${RUNS} interleaved loads; Figure 5 redrew ${d.duringDrag} times during the drag and drew the final r ${ms(d.settledMs)} after it`,
       );
       return checks.every(([pass]) => pass);
     });

@@ -10,6 +10,7 @@ import type { Store } from '../state/store.ts';
 import { getHover, onHover, setHover, type HoverNormal } from '../ui/hover.ts';
 import { errorMessage, fmt } from '../ui/format.ts';
 import { showMessage } from '../ui/message.ts';
+import { updatingMark } from '../ui/figure-shell.ts';
 import {
   extremeLabel,
   heatmapLayout,
@@ -24,7 +25,7 @@ import { hasWebGL } from '../ui/webgl.ts';
 import { nextFrame } from '../ui/next-frame.ts';
 import { keepRestorable, loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
 import { compactLayout, compactTraces } from './plot-layout.ts';
-import { isCompact, plotShell } from './plot-shell.ts';
+import { isCompact, plotShell, settlePacing } from './plot-shell.ts';
 import {
   computeSurface,
   errorAt,
@@ -45,10 +46,9 @@ const NARROW_PX = 480;
 
 /**
  * A surface redraw costs a few hundred ms of main-thread time on software WebGL (Plotly's GL work cannot
- * move to a worker; computing the surface takes 1–3 ms). So while a slider is dragged the surface redraws
- * when it pauses for 150 ms, or every 750 ms, and the spheres keep the frames in between.
+ * move to a worker; computing the surface takes 1–3 ms), one long frame: so while a slider is dragged the
+ * surface waits until it settles (settlePacing), marked as updating, and the spheres keep every frame.
  */
-const PACING = { quietMs: 150, maxWaitMs: 750 };
 
 /** Figure 5's settings from the page state. */
 function surfaceParams(s: Readonly<State>): SurfaceParams {
@@ -245,7 +245,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
       showMessage(ui.gd, `Figure 5 could not be drawn: ${errorMessage(err)}`);
       runner.dispose();
     },
-    PACING,
+    settlePacing(updatingMark(ui.figure)),
   );
   // The figure redraws when its size crosses NARROW_PX or COMPACT_BELOW, as a phone turns or a frame resizes.
   const widths = new ResizeObserver(() => {

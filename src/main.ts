@@ -54,9 +54,11 @@ bindScrubs(document, store);
 store.subscribe((s) =>
   history.replaceState(null, '', `${location.pathname}${formatParams(s, PAGE_PARAMS)}${location.hash}`),
 );
-// The first figure in view first; the prose's live numbers and the embedding guide once it is on screen.
+// The live numbers before the first paint (filled later they would move the text under the reader; the
+// slow ones wait for idle time anyway); the first figure in view next, and the embedding guide once it is
+// on screen.
+bindLiveNumbers(document, store);
 mountInOrder(document, store, () => {
   const docs = document.getElementById('embed-docs');
   if (docs) renderEmbedDocs(docs);
-  bindLiveNumbers(document, store);
 });

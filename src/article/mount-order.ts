@@ -2,7 +2,7 @@
  * The order in which the article starts: the first figure in view is mounted at once and alone; once it
  * is on screen (drawn, and the next frame done), the rest of the start-up runs (`afterFirst`), and the
  * other figures mount as they come within a screen of the viewport, one at a time, nearest first. So
- * nothing (near figures, Plotly's load, live numbers) competes with the figure the reader sees.
+ * nothing (near figures, Plotly's load, the embedding guide) competes with the figure the reader sees.
  */
 import { isFigureName, type FigureName } from '../figures/registry.ts';
 import type { Store } from '../state/store.ts';

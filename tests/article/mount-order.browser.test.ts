@@ -1,24 +1,23 @@
 /**
  * The article's start-up order (src/article/mount-order.ts): the first figure in view mounts alone, and
- * nothing else starts (no other figure, no live number) until it is on screen; the figures near the
- * viewport then mount one at a time, nearest first.
+ * no other figure starts until it is on screen; the figures near the viewport then mount one at a time,
+ * nearest first.
  */
 import { expect, inject } from 'vitest';
 import { it } from '../support/page.ts';
 
-/** Records, in the page, when each figure starts mounting (gets its role) and is ready, and the live numbers then. */
+/** Records, in the page, when each figure starts mounting (gets its role) and when it is ready. */
 const RECORD = `(() => {
   const log = [];
   globalThis.__mountLog = log;
   const index = (el) => [...document.querySelectorAll('[data-figure]')].indexOf(el);
-  const livesFilled = () => [...document.querySelectorAll('output[data-live]')].filter((o) => o.textContent !== '').length;
   new MutationObserver((records) => {
     for (const r of records) {
       const el = r.target;
       if (!(el instanceof HTMLElement) || !el.hasAttribute('data-figure')) continue;
       if (r.attributeName === 'role' && el.getAttribute('role') === 'figure')
-        log.push({ what: 'start', k: index(el), mounting: document.querySelectorAll('[data-figure][role="figure"]:not([data-ready])').length, lives: livesFilled() });
-      if (r.attributeName === 'data-ready') log.push({ what: 'ready', k: index(el), lives: livesFilled() });
+        log.push({ what: 'start', k: index(el), mounting: document.querySelectorAll('[data-figure][role="figure"]:not([data-ready])').length });
+      if (r.attributeName === 'data-ready') log.push({ what: 'ready', k: index(el) });
     }
   }).observe(document, { subtree: true, attributes: true, attributeFilter: ['role', 'data-ready'] });
 })();`;
@@ -27,7 +26,6 @@ interface Entry {
   what: 'start' | 'ready';
   k: number;
   mounting?: number;
-  lives: number;
 }
 
 it('mounts the first figure in view alone, then the near ones one at a time, nearest first', async ({
@@ -53,18 +51,17 @@ it('mounts the first figure in view alone, then the near ones one at a time, nea
     () => (globalThis as unknown as { __mountLog: unknown[] }).__mountLog,
   )) as Entry[];
   const starts = log.filter((e) => e.what === 'start');
-  // The first figure in view starts first and alone, before any live number is filled.
+  // The first figure in view starts first and alone.
   expect(starts[0]?.k).toBe(near[0]);
   const firstReady = log.findIndex((e) => e.what === 'ready' && e.k === near[0]);
   expect(firstReady).toBeGreaterThan(0);
   expect(log.slice(0, firstReady).filter((e) => e.what === 'start')).toHaveLength(1);
-  expect(log[firstReady]?.lives).toBe(0);
   // Then the others, one at a time (none starts while another is mounting), nearest first: from the top
   // of the page that is the document's order.
   for (const s of starts) expect(s.mounting).toBe(1);
   const order = starts.map((s) => s.k).filter((k) => near.includes(k));
   expect(order).toEqual([...order].sort((a, b) => a - b));
   expect(order).toEqual(near);
-  // The live numbers are filled once the first figure is on screen.
+  // The live numbers are filled.
   await expect.poll(() => page.locator('output[data-live="max-error"]').first().textContent()).toMatch(/\d/);
 }, 300_000);

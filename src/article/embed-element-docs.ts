@@ -56,6 +56,7 @@ export function renderElementDocs(host: HTMLElement): void {
   element.setAttribute('height', '240');
   const frame = document.createElement('iframe');
   frame.src = `${embed}?fig=fcurve&theme=light`;
+  frame.loading = 'lazy';
   frame.title = 'Table 1 as a curve, embedded';
   frame.width = '480';
   frame.height = '320';
@@ -102,10 +103,22 @@ export function renderElementDocs(host: HTMLElement): void {
     ),
     framesTable(),
   );
-  if (!document.querySelector(`script[src="${script}"]`)) {
-    const tag = document.createElement('script');
-    tag.type = 'module';
-    tag.src = script;
-    document.head.append(tag);
-  }
+  liveWhenNear(host, script);
+}
+
+/** Loads the element's script (which renders the live <renh-figure>) once the guide comes within a screen of view. */
+function liveWhenNear(host: HTMLElement, script: string): void {
+  const io = new IntersectionObserver(
+    (entries) => {
+      if (!entries.some((e) => e.isIntersecting)) return;
+      io.disconnect();
+      if (document.querySelector(`script[src="${script}"]`)) return;
+      const tag = document.createElement('script');
+      tag.type = 'module';
+      tag.src = script;
+      document.head.append(tag);
+    },
+    { rootMargin: '100% 0px' },
+  );
+  io.observe(host);
 }

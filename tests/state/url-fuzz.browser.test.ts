@@ -44,7 +44,10 @@ function read(page: Page): Promise<Report> {
       const injected: string[] = [];
       for (const el of document.querySelectorAll('*')) {
         const name = el.tagName.toLowerCase();
-        if (name === tag || name === 'img' || name === 'iframe') injected.push(name);
+        // The embedding guide's own live example (a fixed src, whatever the URL) is the page's, not the URL's.
+        const guide = name === 'iframe' && el.closest('#embed-element-docs') !== null;
+        const example = guide && el.getAttribute('src')?.endsWith('/embed.html?fig=fcurve&theme=light');
+        if (name === tag || name === 'img' || (name === 'iframe' && !example)) injected.push(name);
         for (const a of el.attributes)
           if (a.name === attr || a.name.startsWith('on')) injected.push(`${name}[${a.name}]`);
       }
@@ -75,7 +78,9 @@ function problems(c: FuzzCase, r: Report, proto: string[], errors: string[], dia
   const out: string[] = [];
   if (r.ran) out.push('a script from the URL ran');
   if (r.injected.length > 0) out.push(`injected: ${r.injected.join(', ')}`);
-  if (!r.scripts.every((s) => s.startsWith('/assets/'))) out.push(`scripts: ${r.scripts.join(', ')}`);
+  // The site's own scripts: its bundles, and the <renh-figure> element the embedding guide loads.
+  const own = (s: string) => s.startsWith('/assets/') || s === '/renh-figure.js';
+  if (!r.scripts.every(own)) out.push(`scripts: ${r.scripts.join(', ')}`);
   if (r.proto.join() !== proto.join() || r.polluted) out.push('Object.prototype changed');
   if (r.noteCount !== c.notes)
     out.push(`${r.noteCount} notes shown ("${r.noteLine.slice(0, 80)}"), ${c.notes} due`);

@@ -1,6 +1,6 @@
 /**
  * The f of eq. 4 that makes (N·H)^{fr} closest to (R·E)^r over all normals, for the largest |Y| ('max',
- * Table 3's measure: the crossing of the meridian and coplanar extremes, found by bisection) or the
+ * Table 3's measure: the crossing of the meridian and coplanar extremes, found by regula falsi) or the
  * solid-angle RMS of Y ('rms'); the r → ∞ limit f = 4cos([L,E]/2); Table 3's 90° column in closed form.
  * Derivations in src/math/NOTES.md ("The best factor").
  */

@@ -132,15 +132,14 @@ export function benchMath(withBefore: boolean): boolean {
   for (const c of CASES) {
     let worst = { best: -1, median: -1 },
       worstBest = -1,
-      at: never | undefined;
+      at = c.settings[0] as never;
     for (const a of c.settings) {
       const t = timeMs(() => c.now(a), 3);
       if (t.median > worst.median) [worst, at] = [t, a];
       worstBest = Math.max(worstBest, t.best);
     }
-    const where = at === undefined ? '' : c.show(at);
-    const before =
-      withBefore && at !== undefined ? `, before ${onceMs(() => c.before(at)).toFixed(1)} ms` : '';
+    const where = c.show(at);
+    const before = withBefore ? `, before ${onceMs(() => c.before(at)).toFixed(1)} ms` : '';
     const ok = worst.median <= c.goalMs;
     pass &&= ok;
     console.log(

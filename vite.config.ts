@@ -2,6 +2,7 @@ import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 import { articleHtml } from './vite-plugins/article-html.ts';
 import { contentSecurityPolicy } from './vite-plugins/csp.ts';
+import { OFFLINE_MODE, offlineEdition } from './vite-plugins/offline.ts';
 import { plotlySource } from './vite-plugins/plotly-source.ts';
 
 /** Whether `npm run dev` has a desktop to open a browser on; without one it only prints the URL. */
@@ -10,10 +11,15 @@ const desktop =
   process.platform === 'win32' ||
   Boolean(process.env.DISPLAY || process.env.WAYLAND_DISPLAY);
 
-export default defineConfig({
+// `--mode offline` (npm run build:offline) builds the one-file edition, which carries a policy of its own.
+export default defineConfig(({ mode }) => ({
   base: './',
   server: { open: desktop },
-  plugins: [articleHtml(), plotlySource(), contentSecurityPolicy()],
+  plugins: [
+    articleHtml(),
+    plotlySource(),
+    mode === OFFLINE_MODE ? offlineEdition() : contentSecurityPolicy(),
+  ],
   build: {
     target: 'es2022',
     // Fonts stay files (a data: font would need font-src data: in the policy, vite-plugins/csp.ts); the rest as Vite decides.
@@ -27,4 +33,4 @@ export default defineConfig({
       },
     },
   },
-});
+}));

@@ -40,6 +40,9 @@ function pageParams(): ParamName[] {
 }
 const PAGE_PARAMS = pageParams();
 
+// The modules run: the note for a page opened from disk (public/file-note.js) does not apply.
+document.getElementById('file-note')?.remove();
+
 const { state, notes } = parseParams(location.search, defaultState(), PAGE_PARAMS);
 const store = createStore(state);
 const showTheme = (theme: string) => void (document.documentElement.dataset.theme = theme);

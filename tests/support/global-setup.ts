@@ -14,6 +14,8 @@ import { launchServer } from './browser.ts';
 declare module 'vitest' {
   export interface ProvidedContext {
     baseUrl: string;
+    /** The folder of the built site that baseUrl serves (a test opens it from disk too). */
+    siteDir: string;
     chromiumEndpoint: string;
   }
 }
@@ -40,6 +42,7 @@ export default async function setup(project: TestProject): Promise<() => Promise
   const url = server.resolvedUrls?.local[0];
   if (!url) throw new Error('vite preview did not report a URL');
   project.provide('baseUrl', url);
+  project.provide('siteDir', outDir);
   project.provide('chromiumEndpoint', chromium.wsEndpoint());
   return async () => {
     await server.close();

@@ -13,6 +13,7 @@ import { defaultState, type ParamName } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
+import { bindPrint } from './print/print.ts';
 import { mountAll } from './ui/mount.ts';
 import { showUrlNotes } from './ui/url-note.ts';
 
@@ -60,4 +61,10 @@ bindLiveNumbers(document, store);
 store.subscribe((s) =>
   history.replaceState(null, '', `${location.pathname}${formatParams(s, PAGE_PARAMS)}${location.hash}`),
 );
-mountAll(document, store);
+const mountRest = mountAll(document, store);
+
+// The page's own tools, under the settings: Print.
+const tools = document.createElement('div');
+tools.className = 'page-tools';
+tools.append(bindPrint(mountRest));
+document.querySelector('.panel')?.append(tools);

@@ -3,6 +3,7 @@ import type { BufferGeometry, Material, WebGLRenderer } from 'three';
 import type { FigureView } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
+import { printable } from '../print/snapshot.ts';
 import { onNextFrame } from '../ui/frame.ts';
 import { exposeForTests, type DebugHandle } from './debug.ts';
 import { beginFrame, createRenderer } from './renderer.ts';
@@ -51,6 +52,7 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
     if (!disposed) frame.request();
   };
   canvas.addEventListener('webglcontextrestored', request);
+  cleanups.push(printable(canvas, draw));
   const view: GlView = {
     canvas,
     renderer,

@@ -74,25 +74,35 @@ export async function mountFigure(
   return view;
 }
 
-/** Mounts every [data-figure] element under `root` lazily, as it comes within a screen of the viewport. */
-export function mountAll(root: ParentNode, store: Store): void {
+/**
+ * Mounts every [data-figure] element under `root` lazily, as it comes within a screen of the viewport.
+ * Returns a function that mounts the rest at once and resolves when every figure is drawn (for printing).
+ */
+export function mountAll(root: ParentNode, store: Store): () => Promise<void> {
   const pending = new Map<Element, FigureName>();
+  const started: Promise<unknown>[] = [];
   for (const el of root.querySelectorAll<HTMLElement>('[data-figure]')) {
     const name = el.dataset.figure ?? '';
     if (isFigureName(name)) pending.set(el, name);
     else showMessage(el, `Unknown figure "${name}".`);
   }
+  const start = (el: Element, name: FigureName) => {
+    pending.delete(el);
+    io.unobserve(el);
+    started.push(mountFigure(el as HTMLElement, name, store));
+  };
   const io = new IntersectionObserver(
     (entries) => {
       for (const e of entries) {
         const name = pending.get(e.target);
-        if (!e.isIntersecting || name === undefined) continue;
-        pending.delete(e.target);
-        io.unobserve(e.target);
-        void mountFigure(e.target as HTMLElement, name, store);
+        if (e.isIntersecting && name !== undefined) start(e.target, name);
       }
     },
     { rootMargin: '100% 0px' },
   );
   for (const el of pending.keys()) io.observe(el);
+  return async () => {
+    for (const [el, name] of [...pending]) start(el, name);
+    await Promise.all(started);
+  };
 }

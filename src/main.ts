@@ -13,6 +13,7 @@ import { defaultState, type ParamName } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
+import { createPresenter, presentButton, readPresent, withPresent } from './present/present.ts';
 import { bindPrint } from './print/print.ts';
 import { mountAll } from './ui/mount.ts';
 import { showUrlNotes } from './ui/url-note.ts';
@@ -44,7 +45,9 @@ const PAGE_PARAMS = pageParams();
 // The modules run: the note for a page opened from disk (public/file-note.js) does not apply.
 document.getElementById('file-note')?.remove();
 
-const { state, notes } = parseParams(location.search, defaultState(), PAGE_PARAMS);
+// `present` (the presentation mode's step) is the page's own key, not a setting.
+const presentAt = readPresent(location.search);
+const { state, notes } = parseParams(presentAt.rest, defaultState(), PAGE_PARAMS);
 const store = createStore(state);
 const showTheme = (theme: string) => void (document.documentElement.dataset.theme = theme);
 showTheme(state.theme);
@@ -58,13 +61,19 @@ bindScrubs(document, store);
 const docs = document.getElementById('embed-docs');
 if (docs) renderEmbedDocs(docs);
 bindLiveNumbers(document, store);
-store.subscribe((s) =>
-  history.replaceState(null, '', `${location.pathname}${formatParams(s, PAGE_PARAMS)}${location.hash}`),
-);
+const writeUrl = (step: number | null) =>
+  history.replaceState(
+    null,
+    '',
+    `${location.pathname}${withPresent(formatParams(store.get(), PAGE_PARAMS), step)}${location.hash}`,
+  );
+const presenter = createPresenter(store, writeUrl);
+store.subscribe(() => writeUrl(presenter.step));
 const mountRest = mountAll(document, store);
 
-// The page's own tools, under the settings: Print.
+// The page's own tools, under the settings: Present and Print.
 const tools = document.createElement('div');
 tools.className = 'page-tools';
-tools.append(bindPrint(mountRest));
+tools.append(presentButton(presenter), bindPrint(mountRest));
 document.querySelector('.panel')?.append(tools);
+if (presentAt.step !== null) presenter.start(presentAt.step);

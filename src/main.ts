@@ -15,6 +15,8 @@ import { defaultState, type ParamName } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
+import { createPresenter, presentButton, readPresent, withPresent } from './present/present.ts';
+import { bindPrint } from './print/print.ts';
 import { showUrlNotes } from './ui/url-note.ts';
 
 /** The shared controls beside the article (fig, size and model belong to single embedded figures). */
@@ -41,7 +43,12 @@ function pageParams(): ParamName[] {
 }
 const PAGE_PARAMS = pageParams();
 
-const { state, notes } = parseParams(location.search, defaultState(), PAGE_PARAMS);
+// The modules run: the note for a page opened from disk (public/file-note.js) does not apply.
+document.getElementById('file-note')?.remove();
+
+// `present` (the presentation mode's step) is the page's own key, not a setting.
+const presentAt = readPresent(location.search);
+const { state, notes } = parseParams(presentAt.rest, defaultState(), PAGE_PARAMS);
 const store = createStore(state);
 const showTheme = (theme: string) => void (document.documentElement.dataset.theme = theme);
 showTheme(state.theme);
@@ -52,16 +59,31 @@ document.getElementById('controls')?.append(createControls(CONTROL_PARAMS, store
 const urlNotes = document.getElementById('url-notes');
 if (urlNotes) showUrlNotes(urlNotes, notes);
 bindScrubs(document, store);
-store.subscribe((s) =>
-  history.replaceState(null, '', `${location.pathname}${formatParams(s, PAGE_PARAMS)}${location.hash}`),
-);
+const writeUrl = (step: number | null) =>
+  history.replaceState(
+    null,
+    '',
+    `${location.pathname}${withPresent(formatParams(store.get(), PAGE_PARAMS), step)}${location.hash}`,
+  );
+const presenter = createPresenter(store, writeUrl);
+store.subscribe(() => writeUrl(presenter.step));
 // The live numbers before the first paint (filled later they would move the text under the reader; the
 // slow ones wait for idle time anyway); the first figure in view next, and the embedding guide once it is
 // on screen.
 bindLiveNumbers(document, store);
-mountInOrder(document, store, () => {
+const mounts = mountInOrder(document, store, () => {
   const docs = document.getElementById('embed-docs');
   if (docs) renderEmbedDocs(docs);
   const elementDocs = document.getElementById('embed-element-docs');
   if (elementDocs) renderElementDocs(elementDocs);
 });
+
+// The page's own tools, under the settings: Present and Print.
+const tools = document.createElement('div');
+tools.className = 'page-tools';
+tools.append(
+  presentButton(presenter),
+  bindPrint(() => mounts.all()),
+);
+document.querySelector('.panel')?.append(tools);
+if (presentAt.step !== null) presenter.start(presentAt.step);

@@ -32,10 +32,29 @@ function figuresUnder(root: ParentNode): Map<HTMLElement, FigureName> {
   return figures;
 }
 
+/** The article's figures, mounted in order, and the ways to mount one or all of them sooner. */
+export interface ArticleMounts {
+  /** Mounts `el`'s figure now if it has not started, and resolves when it is drawn. */
+  now(el: HTMLElement): Promise<void>;
+  /** Mounts every figure not started yet, and resolves when all are drawn (printing needs them). */
+  all(): Promise<void>;
+}
+
 /** Mounts the figures under `root` in the article's order (see the file's header); `afterFirst` runs once. */
-export function mountInOrder(root: ParentNode, store: Store, afterFirst: () => void): void {
+export function mountInOrder(root: ParentNode, store: Store, afterFirst: () => void): ArticleMounts {
   const figures = figuresUnder(root);
   const near = new Set<HTMLElement>();
+  const started = new Map<HTMLElement, Promise<unknown>>();
+  const start = (el: HTMLElement): Promise<unknown> => {
+    let mounted = started.get(el);
+    if (mounted === undefined) {
+      io.unobserve(el);
+      near.delete(el);
+      mounted = mountFigure(el, figures.get(el) as FigureName, store);
+      started.set(el, mounted);
+    }
+    return mounted;
+  };
   let running = false;
   /** Mounts the figures that came near, nearest the viewport first, each after the previous is drawn. */
   const pump = async () => {
@@ -43,15 +62,14 @@ export function mountInOrder(root: ParentNode, store: Store, afterFirst: () => v
     running = true;
     while (near.size > 0) {
       const el = [...near].reduce((a, b) => (distance(b) < distance(a) ? b : a));
-      near.delete(el);
-      await mountFigure(el, figures.get(el) as FigureName, store);
+      await start(el);
     }
     running = false;
   };
   const io = new IntersectionObserver(
     (entries) => {
       for (const e of entries) {
-        if (!e.isIntersecting) continue;
+        if (!e.isIntersecting || started.has(e.target as HTMLElement)) continue;
         io.unobserve(e.target);
         near.add(e.target as HTMLElement);
       }
@@ -62,11 +80,16 @@ export function mountInOrder(root: ParentNode, store: Store, afterFirst: () => v
   const first = [...figures.keys()].find((el) => distance(el) === 0 && el.getBoundingClientRect().height > 0);
   const rest = () => {
     afterFirst();
-    for (const el of figures.keys()) if (el !== first) io.observe(el);
+    for (const el of figures.keys()) if (!started.has(el)) io.observe(el);
   };
   if (first === undefined) rest();
-  else
-    void mountFigure(first, figures.get(first) as FigureName, store)
-      .then(frameDone)
-      .then(rest);
+  else void start(first).then(frameDone).then(rest);
+  return {
+    now: async (el) => {
+      if (figures.has(el)) await start(el);
+    },
+    all: async () => {
+      await Promise.all([...figures.keys()].map(start));
+    },
+  };
 }

@@ -3,6 +3,7 @@ import { Color, type BufferGeometry, type Material, type WebGLRenderer } from 't
 import type { FigureView } from '../figures/contract.ts';
 import type { State } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
+import { printable } from '../print/snapshot.ts';
 import { onNextFrame } from '../ui/frame.ts';
 import { exposeForTests, type DebugHandle } from './debug.ts';
 import { beginFrame, createRenderer } from './renderer.ts';
@@ -62,6 +63,7 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
   };
   canvas.addEventListener('webglcontextlost', lost);
   canvas.addEventListener('webglcontextrestored', restored);
+  cleanups.push(printable(canvas, draw));
   const view: GlView = {
     canvas,
     renderer,

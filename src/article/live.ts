@@ -160,6 +160,8 @@ export function bindLiveNumbers(root: ParentNode, store: Store): () => void {
     return [{ el, live }];
   });
   const fill = (el: HTMLOutputElement, live: Live, s: Readonly<State>) => {
+    el.classList.remove('stale');
+    el.removeAttribute('aria-busy');
     try {
       el.textContent = live.text(s);
     } catch (err) {
@@ -173,8 +175,13 @@ export function bindLiveNumbers(root: ParentNode, store: Store): () => void {
   const show = (s: Readonly<State>, changed?: ReadonlySet<ParamName>) => {
     const due = outputs.filter(({ live }) => !changed || live.reads.some((n) => changed.has(n)));
     for (const o of due) {
-      if (o.live.slow) pending.add(o);
-      else fill(o.el, o.live, s);
+      if (!o.live.slow) fill(o.el, o.live, s);
+      else {
+        pending.add(o);
+        // A number still showing older settings says so (dimmed) until it is recomputed.
+        if (o.el.textContent !== '') o.el.classList.add('stale');
+        o.el.setAttribute('aria-busy', 'true');
+      }
     }
     if (pending.size === 0) return;
     clearTimeout(timer);

@@ -8,6 +8,8 @@ import type { Store } from '../state/store.ts';
  */
 export interface FigureView {
   update(state: Readonly<State>, changed: ReadonlySet<ParamName>): void;
+  /** Resolves once every update so far is drawn; a figure that draws within its next frame needs none. */
+  idle?(): Promise<void>;
   dispose(): void;
 }
 

@@ -265,6 +265,7 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
       surfaces.cancel();
       surfaceRunner.request();
     },
+    idle: () => Promise.all([sweepRunner.idle(), surfaceRunner.idle()]).then(() => undefined),
     dispose() {
       stop();
       sweeps.dispose();

@@ -257,6 +257,7 @@ async function mount(root: HTMLElement, store: Store, fixed?: Kind): Promise<Fig
     update() {
       if (!disposed) runner.request();
     },
+    idle: () => runner.idle(),
     dispose() {
       if (disposed) return;
       disposed = true;

@@ -76,6 +76,7 @@ export async function runPlotFigure(
     update() {
       runner.request();
     },
+    idle: () => runner.idle(),
     dispose() {
       runner.dispose();
       if (Plotly) purgePlot(Plotly, gd);

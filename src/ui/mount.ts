@@ -1,7 +1,9 @@
 /**
  * Mounts figures into a page: each element with data-figure="NAME" gets that figure, loaded when it
- * first scrolls near the viewport, then kept in step with the store through the parameters its registry
- * row follows. The element gets data-ready="true" once drawn, or a clear message in its place.
+ * first scrolls near the viewport or the keyboard reaches it, then kept in step with the store through the
+ * parameters its registry row follows. The element gets data-ready="true" once drawn, or a clear message
+ * in its place. In the article, each figure's place shows its placeholder until then, and a slow redraw
+ * marks the figure busy (placeholder.ts).
  */
 import type { FigureView } from '../figures/contract.ts';
 import { figureRow, isFigureName, type FigureName } from '../figures/registry.ts';
@@ -10,6 +12,13 @@ import type { Store } from '../state/store.ts';
 import { describeFigure } from './describe.ts';
 import { errorMessage } from './format.ts';
 import { markReady, showMessage } from './message.ts';
+import { holdPlace, redrawMark } from './placeholder.ts';
+
+/** What the article adds to a mount: its placeholder's remover, and the busy mark of slow redraws. */
+export interface MountMarks {
+  placed?: () => void;
+  redrawing?: (done: Promise<void>) => void;
+}
 
 /** Gives `el` the figure role and a text alternative (aria-label) that follows the state. */
 function describe(el: HTMLElement, name: FigureName, store: Store): void {
@@ -28,13 +37,20 @@ function seen(follows: ReadonlySet<ParamName>, changed: Iterable<ParamName>): Se
  * Keeps `view` in step with the store: it hears of a change only to a parameter it follows. A figure whose
  * update throws says so in its place until an update succeeds; the other views and the URL still follow.
  */
-function follow(el: HTMLElement, view: FigureView, follows: ReadonlySet<ParamName>, store: Store): void {
+function follow(
+  el: HTMLElement,
+  view: FigureView,
+  follows: ReadonlySet<ParamName>,
+  store: Store,
+  redrawing?: (done: Promise<void>) => void,
+): void {
   let failure: HTMLElement | null = null;
   const update = (s: Readonly<State>, changed: Iterable<ParamName>) => {
     const names = seen(follows, changed);
     if (names.size === 0) return;
     try {
       view.update(s, names);
+      redrawing?.(view.idle?.() ?? Promise.resolve());
       failure?.remove();
       failure = null;
     } catch (err) {
@@ -50,6 +66,7 @@ export async function mountFigure(
   el: HTMLElement,
   name: FigureName,
   store: Store,
+  marks: MountMarks = {},
 ): Promise<FigureView | null> {
   const row = figureRow(name);
   const follows = new Set<ParamName>([...row.follows, 'theme']);
@@ -59,7 +76,7 @@ export async function mountFigure(
     const mount = await row.load();
     const before = store.get();
     view = await mount(el, store);
-    follow(el, view, follows, store);
+    follow(el, view, follows, store, marks.redrawing);
     // Settings changed while the figure was being drawn (a slow first draw) reach it now.
     const now = store.get();
     const missed = seen(
@@ -70,29 +87,73 @@ export async function mountFigure(
   } catch (err) {
     showMessage(el, `This figure could not be drawn: ${errorMessage(err)}`);
   }
+  marks.placed?.();
   markReady(el);
   return view;
 }
 
-/** Mounts every [data-figure] element under `root` lazily, as it comes within a screen of the viewport. */
+/**
+ * Keeps a waiting figure's place in the tab order: the keyboard reaching it mounts it at once, and once
+ * drawn, focus moves on to its first control (if focus is still there), so one Tab pass reaches every
+ * figure's controls in reading order.
+ */
+function holdFocus(el: HTMLElement, mountNow: () => Promise<unknown>): void {
+  el.tabIndex = 0;
+  el.addEventListener(
+    'focus',
+    () =>
+      void mountNow().then(() => {
+        el.removeAttribute('tabindex');
+        if (document.activeElement !== el) return;
+        el.querySelector<HTMLElement>(FOCUSABLE)?.focus();
+      }),
+    { once: true },
+  );
+}
+
+/** What the keyboard can focus inside a figure. */
+export const FOCUSABLE =
+  'a[href], button:not([disabled]), input:not([disabled]), select:not([disabled]), textarea:not([disabled]), [tabindex]:not([tabindex="-1"])';
+
+/**
+ * Mounts every [data-figure] element under `root` lazily, as it comes within a screen of the viewport or
+ * the keyboard reaches it; until drawn each shows its placeholder.
+ */
 export function mountAll(root: ParentNode, store: Store): void {
-  const pending = new Map<Element, FigureName>();
-  for (const el of root.querySelectorAll<HTMLElement>('[data-figure]')) {
-    const name = el.dataset.figure ?? '';
-    if (isFigureName(name)) pending.set(el, name);
-    else showMessage(el, `Unknown figure "${name}".`);
-  }
+  const pending = new Map<Element, () => Promise<unknown>>();
   const io = new IntersectionObserver(
     (entries) => {
-      for (const e of entries) {
-        const name = pending.get(e.target);
-        if (!e.isIntersecting || name === undefined) continue;
-        pending.delete(e.target);
-        io.unobserve(e.target);
-        void mountFigure(e.target as HTMLElement, name, store);
-      }
+      for (const e of entries) if (e.isIntersecting) void pending.get(e.target)?.();
     },
     { rootMargin: '100% 0px' },
   );
-  for (const el of pending.keys()) io.observe(el);
+  for (const el of root.querySelectorAll<HTMLElement>('[data-figure]')) {
+    const name = el.dataset.figure ?? '';
+    if (!isFigureName(name)) {
+      showMessage(el, `Unknown figure "${name}".`);
+      continue;
+    }
+    const placed = holdPlace(el, name);
+    let mounted: Promise<unknown> | null = null;
+    const mountNow = () => {
+      if (!mounted) {
+        pending.delete(el);
+        io.unobserve(el);
+        mounted = mountFigure(el, name, store, { placed, redrawing: redrawMark(el, name) });
+      }
+      return mounted;
+    };
+    pending.set(el, mountNow);
+    holdFocus(el, mountNow);
+    io.observe(el);
+  }
+  // The keyboard moving on mounts the next waiting figure ahead of it, so its controls are there in time.
+  document.addEventListener('focusin', (e) => {
+    const at = e.target as Node;
+    for (const [el, mountNow] of pending) {
+      if (!(at.compareDocumentPosition(el) & Node.DOCUMENT_POSITION_FOLLOWING)) continue;
+      void mountNow();
+      return;
+    }
+  });
 }

@@ -1,0 +1,87 @@
+/**
+ * What a figure's place shows while it is not drawn: its title and what it is computing, at about its
+ * drawn size (both from its registry row), busy for assistive technology; and, on a redraw that takes
+ * longer than REDRAW_MARK_MS, a quiet mark on the figure until the redraw is done.
+ */
+import { figureRow, type FigureName } from '../figures/registry.ts';
+
+/** How long a redraw may take before its figure shows that it is busy. */
+export const REDRAW_MARK_MS = 150;
+
+/** Gives `el` the reserved height of figure `name` (CSS custom properties that styles.css reads). */
+function reserve(el: HTMLElement, name: FigureName): void {
+  const r = figureRow(name).reserve;
+  if ('aspect' in r) el.style.setProperty('--reserve-aspect', String(r.aspect));
+  else {
+    el.style.setProperty('--reserve', `${r.wide}px`);
+    el.style.setProperty('--reserve-phone', `${r.phone}px`);
+  }
+}
+
+/**
+ * Fills `el` (a [data-figure] element) with figure `name`'s placeholder: its title and a role="status" line
+ * saying what is being computed, over the figure's reserved room, with aria-busy="true". Returns the function
+ * that removes it (the figure drawn, or a message in its place).
+ */
+export function holdPlace(el: HTMLElement, name: FigureName): () => void {
+  const row = figureRow(name);
+  reserve(el, name);
+  el.setAttribute('role', 'figure');
+  el.setAttribute('aria-label', row.title);
+  el.setAttribute('aria-busy', 'true');
+  const box = document.createElement('div');
+  box.className = 'figure-placeholder';
+  const title = document.createElement('p');
+  title.className = 'figure-placeholder-title';
+  title.textContent = row.title;
+  const status = document.createElement('p');
+  status.className = 'figure-placeholder-status';
+  status.setAttribute('role', 'status');
+  status.textContent = `${row.busy}…`;
+  box.append(title, status);
+  el.prepend(box);
+  return () => {
+    box.remove();
+    el.removeAttribute('aria-busy');
+  };
+}
+
+/** One frame drawn after `done` resolves: the figure's new picture has reached the screen. */
+const painted = (done: Promise<void>) =>
+  done.then(() => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0))));
+
+/**
+ * The busy mark of a figure's redraws: `track(done)` after each update marks `el` busy (aria-busy, the
+ * `redrawing` class that dims its caption's numbers, a role="status" line) if `done` has not settled and
+ * been painted within REDRAW_MARK_MS, and clears the mark once the newest tracked redraw is painted.
+ */
+export function redrawMark(el: HTMLElement, name: FigureName): (done: Promise<void>) => void {
+  const text = `${figureRow(name).busy.replace(/^(drawing|computing)/, 're$1')}…`;
+  let latest = 0,
+    timer: ReturnType<typeof setTimeout> | undefined,
+    mark: HTMLElement | null = null;
+  const show = () => {
+    el.setAttribute('aria-busy', 'true');
+    el.classList.add('redrawing');
+    mark ??= document.createElement('p');
+    mark.className = 'figure-busy';
+    mark.setAttribute('role', 'status');
+    mark.textContent = text;
+    if (!mark.isConnected) el.prepend(mark);
+  };
+  const clear = () => {
+    el.removeAttribute('aria-busy');
+    el.classList.remove('redrawing');
+    mark?.remove();
+  };
+  return (done) => {
+    const id = ++latest;
+    clearTimeout(timer);
+    timer = setTimeout(() => id === latest && show(), REDRAW_MARK_MS);
+    void painted(done.catch(() => undefined)).then(() => {
+      if (id !== latest) return;
+      clearTimeout(timer);
+      clear();
+    });
+  };
+}

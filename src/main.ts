@@ -6,6 +6,7 @@
 import 'katex/dist/katex.min.css';
 import './styles.css';
 import { renderEmbedDocs } from './article/embed-docs.ts';
+import { fitEquations } from './article/equations.ts';
 import { bindLiveNumbers } from './article/live.ts';
 import { bindScrubs } from './article/scrub.ts';
 import { figureRow, isFigureName } from './figures/registry.ts';
@@ -50,6 +51,7 @@ store.subscribe((s, changed) => {
 document.getElementById('controls')?.append(createControls(CONTROL_PARAMS, store, 'Settings').element);
 const urlNotes = document.getElementById('url-notes');
 if (urlNotes) showUrlNotes(urlNotes, notes);
+fitEquations(document);
 bindScrubs(document, store);
 const docs = document.getElementById('embed-docs');
 if (docs) renderEmbedDocs(docs);

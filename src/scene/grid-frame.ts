@@ -48,12 +48,18 @@ export function createGridFrame(canvas: HTMLCanvasElement, store: Store): GridFr
   const stage = document.createElement('div');
   stage.className = 'grid-stage';
   stage.append(canvas);
-  element.append(corner, heads, rows, stage, paper);
+  const caption = document.createElement('p');
+  caption.className = 'figure-caption grid-caption';
+  element.append(corner, heads, rows, stage, paper, caption);
   return {
     element,
     label(r) {
       rowLabels(r).forEach((t, k) => ((rowEls[k] as HTMLElement).textContent = t));
       paper.disabled = r === PAPER_GRID_R;
+      caption.textContent =
+        `Figure 2. Normalized images comparing R.E and N.H specular highlights: columns [L,E] = ` +
+        `${GRID_LE.map((le) => `${le}°`).join(', ')}; rows R.E with r = ${r}, then N.H with f = 1, 2, 4 ` +
+        `and 6.`;
     },
     fitSide(root) {
       // As wide as the column allows and no taller than the window (less the heads and the button).

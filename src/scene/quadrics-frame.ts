@@ -66,7 +66,9 @@ export function createQuadricsFrame(canvas: HTMLCanvasElement): QuadricsFrame {
   const rows = document.createElement('div');
   rows.className = 'quadrics-rows';
   for (const s of SHAPES) rows.appendChild(document.createElement('div')).textContent = s;
-  element.append(...titles, ...heads, rows, canvas);
+  const caption = document.createElement('p');
+  caption.className = 'figure-caption quadrics-caption';
+  element.append(...titles, ...heads, rows, canvas, caption);
   return {
     element,
     label(f) {
@@ -77,6 +79,10 @@ export function createQuadricsFrame(canvas: HTMLCanvasElement): QuadricsFrame {
         const r = EXPONENTS[k % EXPONENTS.length] as number;
         h.textContent = String(k < EXPONENTS.length ? r : +(f * r).toFixed(4));
       });
+      caption.textContent =
+        `Figure 3. Some quadric surfaces comparing R.E and N.H specular highlights: a bottle cap, a ` +
+        `cylinder and a sphere under one directional light, R.E with r = ${EXPONENTS.join(', ')} on the ` +
+        `left, N.H with n = ${f}r on the right.`;
     },
     fitCell(root) {
       const avail = (root.clientWidth || MAX_WIDTH) - (rows.offsetWidth || 90) - 8;

@@ -15,6 +15,7 @@ import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
 import { mountAll } from './ui/mount.ts';
+import { settingsActions } from './ui/settings-actions.ts';
 import { showUrlNotes } from './ui/url-note.ts';
 
 /** The shared controls beside the article (fig, size and model belong to single embedded figures). */
@@ -48,7 +49,9 @@ showTheme(state.theme);
 store.subscribe((s, changed) => {
   if (changed.has('theme')) showTheme(s.theme);
 });
-document.getElementById('controls')?.append(createControls(CONTROL_PARAMS, store, 'Settings').element);
+document
+  .getElementById('controls')
+  ?.append(createControls(CONTROL_PARAMS, store, 'Settings').element, settingsActions(store, PAGE_PARAMS));
 const urlNotes = document.getElementById('url-notes');
 if (urlNotes) showUrlNotes(urlNotes, notes);
 fitEquations(document);
@@ -59,4 +62,5 @@ bindLiveNumbers(document, store);
 store.subscribe((s) =>
   history.replaceState(null, '', `${location.pathname}${formatParams(s, PAGE_PARAMS)}${location.hash}`),
 );
-mountAll(document, store);
+// A figure's own settings (the lab's lobes and light azimuth, Figure 5's view) get a Reset of their own.
+mountAll(document, store, (name) => figureRow(name).follows.filter((n) => !CONTROL_PARAMS.includes(n)));

@@ -254,9 +254,9 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     for (const r of [sweepRunner, surfaceRunner]) r.dispose();
     if (Plotly) for (const gd of shell.graphs) purgePlot(Plotly, gd);
   };
-  sweepRunner.request();
-  surfaceRunner.request();
-  await Promise.all([sweepRunner.idle(), surfaceRunner.idle()]);
+  const idle = () => Promise.all([sweepRunner.idle(), surfaceRunner.idle()]).then(() => undefined);
+  [sweepRunner, surfaceRunner].forEach((r) => r.request());
+  await idle();
   return {
     update(_s, changed) {
       // A sweep of stale settings is stopped; the runner then starts one of the newest.
@@ -265,11 +265,10 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
       surfaces.cancel();
       surfaceRunner.request();
     },
-    idle: () => Promise.all([sweepRunner.idle(), surfaceRunner.idle()]).then(() => undefined),
+    idle,
     dispose() {
       stop();
-      sweeps.dispose();
-      surfaces.dispose();
+      [sweeps, surfaces].forEach((c) => c.dispose());
       shell.figure.remove();
     },
   };

@@ -9,8 +9,17 @@ interface UrlKey {
   url?: string;
 }
 
-/** A number setting: clamped to [min, max], snapped to `step` by the controls (not by the URL). */
-export interface NumberParam extends UrlKey {
+/** When a setting does not apply: while setting `param` has the value `value`, for the reason given. */
+interface Inactive {
+  inactive?: { param: string; value: string; reason: string };
+}
+
+/**
+ * A number setting: clamped to [min, max], snapped to `step` by the controls (not by the URL). With `log`,
+ * its slider runs on a logarithmic scale from `log` (its smallest value above min) to max, and steps
+ * through the values 1, 2, 5, 10, 20, … (the number box still takes any value).
+ */
+export interface NumberParam extends UrlKey, Inactive {
   kind: 'number';
   label: string;
   default: number;
@@ -19,6 +28,7 @@ export interface NumberParam extends UrlKey {
   step: number;
   unit: string;
   integer?: boolean;
+  log?: number;
 }
 
 /** An on/off setting, written 0 or 1 in the URL. */
@@ -28,12 +38,13 @@ export interface BooleanParam extends UrlKey {
   default: boolean;
 }
 
-/** A setting with a fixed set of values. */
+/** A setting with a fixed set of values, each shown in words where `words` names it. */
 export interface ChoiceParam<T extends string = string> extends UrlKey {
   kind: 'choice';
   label: string;
   default: T;
   choices: readonly T[];
+  words?: Readonly<Partial<Record<T, string>>>;
 }
 
 export type Param = NumberParam | BooleanParam | ChoiceParam;
@@ -49,15 +60,56 @@ export const PARAMS = {
     step: 1,
     unit: '°',
   },
-  r: { kind: 'number', label: 'r (R.E exponent)', default: 10, min: 0, max: 1000, step: 0.5, unit: '' },
+  r: {
+    kind: 'number',
+    label: 'r (R.E exponent)',
+    default: 10,
+    min: 0,
+    max: 1000,
+    step: 0.5,
+    unit: '',
+    log: 0.5,
+  },
   f: { kind: 'number', label: 'f (n = f·r)', default: 4, min: 0, max: 16, step: 0.05, unit: '' },
   // The URL keeps the paper's `nl` for the N·L ≤ 0 cut-off.
   cutoff: { kind: 'boolean', label: 'N·L ≤ 0 cut-off', default: false, url: 'nl' },
-  eye: { kind: 'choice', label: 'eye', default: 'inf', choices: ['inf', 'near'] },
-  eyeDist: { kind: 'number', label: 'eye distance', default: 5, min: 1.5, max: 20, step: 0.1, unit: '' },
+  eye: {
+    kind: 'choice',
+    label: 'eye',
+    default: 'inf',
+    choices: ['inf', 'near'],
+    words: { inf: 'at infinity', near: 'at a distance' },
+  },
+  eyeDist: {
+    kind: 'number',
+    label: 'eye distance',
+    default: 5,
+    min: 1.5,
+    max: 20,
+    step: 0.1,
+    unit: '',
+    log: 1.5,
+    inactive: { param: 'eye', value: 'inf', reason: 'the eye is at infinity' },
+  },
   az: { kind: 'number', label: 'light azimuth', default: 0, min: -180, max: 180, step: 1, unit: '°' },
-  light: { kind: 'choice', label: 'light', default: 'directional', choices: ['directional', 'point'] },
-  lightDist: { kind: 'number', label: 'light distance', default: 5, min: 1.5, max: 20, step: 0.1, unit: '' },
+  light: {
+    kind: 'choice',
+    label: 'light',
+    default: 'directional',
+    choices: ['directional', 'point'],
+    words: { directional: 'directional, at infinity', point: 'a point at a distance' },
+  },
+  lightDist: {
+    kind: 'number',
+    label: 'light distance',
+    default: 5,
+    min: 1.5,
+    max: 20,
+    step: 0.1,
+    unit: '',
+    log: 1.5,
+    inactive: { param: 'light', value: 'directional', reason: 'the light is directional' },
+  },
   model: { kind: 'choice', label: 'model', default: 're', choices: ['re', 'nh', 'error'] },
   lobe: {
     kind: 'choice',
@@ -104,4 +156,9 @@ export function defaultState(): State {
 export function urlKey(name: ParamName): string {
   const p: Param = PARAMS[name];
   return p.url ?? name;
+}
+
+/** What a choice's value reads as: its words, where the table gives them, or the value itself. */
+export function choiceWords(p: ChoiceParam, value: string): string {
+  return p.words?.[value] ?? value;
 }

@@ -6,15 +6,17 @@
 import { maxPixelError } from '../math/index.ts';
 import { fmt } from './format.ts';
 import { figureRow, type FigureName } from '../figures/registry.ts';
-import { PARAMS, type State } from '../state/params.ts';
+import { choiceWords, PARAMS, type Param, type State } from '../state/params.ts';
 
 /** The figure's text alternative for a state. */
 export function describeFigure(name: FigureName, s: Readonly<State>): string {
   const { title, follows: reads } = figureRow(name);
   const settings = reads.map((n) => {
-    const p = PARAMS[n],
+    const p: Param = PARAMS[n],
       v = s[n];
-    return `${p.label} ${typeof v === 'boolean' ? (v ? 'on' : 'off') : `${v}${p.kind === 'number' ? p.unit : ''}`}`;
+    const shown =
+      p.kind === 'choice' ? choiceWords(p, String(v)) : `${v}${p.kind === 'number' ? p.unit : ''}`;
+    return `${p.label} ${typeof v === 'boolean' ? (v ? 'on' : 'off') : shown}`;
   });
   let text = `${title}.`;
   if (settings.length > 0) text += ` Settings: ${settings.join(', ')}.`;

@@ -13,6 +13,7 @@ import { describeFigure } from './describe.ts';
 import { errorMessage } from './format.ts';
 import { markReady, showMessage } from './message.ts';
 import { holdPlace, redrawMark } from './placeholder.ts';
+import { figureReset } from './settings-actions.ts';
 
 /** What the article adds to a mount: its placeholder's remover, and the busy mark of slow redraws. */
 export interface MountMarks {
@@ -119,7 +120,11 @@ export const FOCUSABLE =
  * Mounts every [data-figure] element under `root` lazily, as it comes within a screen of the viewport or
  * the keyboard reaches it; until drawn each shows its placeholder.
  */
-export function mountAll(root: ParentNode, store: Store): void {
+export function mountAll(
+  root: ParentNode,
+  store: Store,
+  own: (name: FigureName) => ParamName[] = () => [],
+): void {
   const pending = new Map<Element, () => Promise<unknown>>();
   const io = new IntersectionObserver(
     (entries) => {
@@ -139,7 +144,10 @@ export function mountAll(root: ParentNode, store: Store): void {
       if (!mounted) {
         pending.delete(el);
         io.unobserve(el);
-        mounted = mountFigure(el, name, store, { placed, redrawing: redrawMark(el, name) });
+        mounted = mountFigure(el, name, store, { placed, redrawing: redrawMark(el, name) }).then((view) => {
+          const mine = own(name);
+          if (view && mine.length > 0) el.append(figureReset(store, mine));
+        });
       }
       return mounted;
     };

@@ -104,9 +104,14 @@ function holdFocus(el: HTMLElement, mountNow: () => Promise<unknown>): void {
     'focus',
     () =>
       void mountNow().then(() => {
-        el.removeAttribute('tabindex');
-        if (document.activeElement !== el) return;
-        el.querySelector<HTMLElement>(FOCUSABLE)?.focus();
+        const first = el.querySelector<HTMLElement>(FOCUSABLE);
+        // Focus moves on before the place stops being a tab stop (which would drop it to the body); a
+        // figure with no controls stays focused until the keyboard moves on.
+        if (document.activeElement !== el) el.removeAttribute('tabindex');
+        else if (first) {
+          first.focus();
+          el.removeAttribute('tabindex');
+        } else el.addEventListener('blur', () => el.removeAttribute('tabindex'), { once: true });
       }),
     { once: true },
   );

@@ -36,8 +36,11 @@ export async function benchSurfaceLatency(): Promise<boolean> {
     await page.waitForSelector('[data-figure="surface"] .figure5[data-revision]', { timeout: 90_000 });
     const result = await page.evaluate(
       async ({ changes, dragMs }) => {
-        const slider = document.querySelector<HTMLInputElement>('#controls input[type=range][id^="ctl-r-"]');
-        if (!slider) throw new Error('no r slider in #controls');
+        // The number box: the slider is logarithmic, so its value is a position, not r.
+        const slider = document.querySelector<HTMLInputElement>(
+          '#controls [data-param="r"] input[type=number]',
+        );
+        if (!slider) throw new Error('no r box in #controls');
         const frame = () => new Promise<number>((res) => requestAnimationFrame(res));
         interface Drawn {
           r: number;

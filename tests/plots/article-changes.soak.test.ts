@@ -32,7 +32,7 @@ describe('on the article', () => {
       page.evaluate(
         async ([total, first]) => {
           const input = (name: string) =>
-            document.querySelector<HTMLInputElement>(`#controls input[type=range][id^="ctl-${name}-"]`);
+            document.querySelector<HTMLInputElement>(`#controls [data-param="${name}"] input[type=number]`);
           const nl = document.querySelector<HTMLInputElement>(
             '#controls input[type=checkbox][id^="ctl-cutoff-"]',
           );

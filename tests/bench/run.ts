@@ -1,7 +1,7 @@
 /**
  * `npm run bench`: timings of the math module, printed side by side with a C -O3 baseline compiled and
  * run in the same run (tests/bench/surface.c), the npm package's sizes (package.ts), then the browser
- * benchmarks (grid.ts, surface-latency.ts, site.ts; `npm run bench -- --node-only` skips them). Not a test
+ * benchmarks (grid.ts, surface-latency.ts, site.ts, skim.ts; `npm run bench -- --node-only` skips them). Not a test
  * (vitest never runs it): it prints figures and PASS/FAIL lines, then exits 1 if any line FAILed so that a
  * human notices. Budget lines compare medians; the C comparison compares best against best.
  */
@@ -14,6 +14,7 @@ import { errorSurface, table3, type SurfaceOptions } from '../../src/math/index.
 import { benchGrid } from './grid.ts';
 import { benchPackage } from './package.ts';
 import { benchSite } from './site.ts';
+import { benchSkim } from './skim.ts';
 import { benchSurfaceLatency } from './surface-latency.ts';
 
 /** Best and median of `runs` timed calls after `warmup` untimed ones, in ms. */
@@ -137,6 +138,7 @@ if (!process.argv.includes('--node-only')) {
     ['Figure 2 grid, ours vs MeshPhongMaterial', benchGrid],
     ['control change to Figure 5 redrawn', benchSurfaceLatency],
     ['article load', benchSite],
+    ['a skimming reader: figure places on screen before they are drawn', benchSkim],
   ] as const;
   for (const [what, bench] of browserBenches) {
     console.log(`\n${what} (headless Chromium, SwiftShader):`);

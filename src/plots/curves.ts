@@ -20,7 +20,8 @@ function smallLayout(colors: PlotColors, x: string, y: string, yRange?: [number,
     zeroline: false,
   });
   return {
-    margin: { l: 55, r: 10, t: 10, b: 45 },
+    // The top margin holds Plotly's toolbar (shown on a phone's tap), above the curves' ends rather than over them.
+    margin: { l: 55, r: 10, t: 34, b: 45 },
     paper_bgcolor: 'rgba(0,0,0,0)',
     plot_bgcolor: 'rgba(0,0,0,0)',
     font: { color: colors.text, size: 12 },

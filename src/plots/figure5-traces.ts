@@ -63,7 +63,8 @@ export function extremeMarker(e: MaxError, source: string): Trace {
     text: [fmt(e.value, 2)],
     // The extreme often lies at φ near 0° or 180°.
     textposition: e.phiDeg < 20 ? 'top right' : e.phiDeg > 160 ? 'top left' : 'top center',
-    textfont: { size: 14 },
+    // Dark on a white halo: the heatmap's colours are the same in both themes, pale near the extreme's label.
+    textfont: { size: 14, color: '#111', weight: 700, shadow: '0 0 2px #fff, 0 0 4px #fff' },
     marker: { size: 10, color: '#111', symbol: 'diamond' },
     hovertemplate: `${extremeLabel(e)}<extra>${source}</extra>`,
     showlegend: false,

@@ -8,6 +8,9 @@ import type { Page } from 'playwright-core';
 import { describe, expect, inject } from 'vitest';
 import { it } from '../support/page.ts';
 
+/** Polls wait this long: the machines are shared and software WebGL is slow under load. */
+const POLL = { timeout: 30_000 };
+
 const article = (query = '') => new URL(`index.html${query}`, inject('baseUrl')).href;
 
 /** What the keyboard can focus inside a figure (the article's own list, src/ui/mount.ts). */
@@ -116,14 +119,14 @@ describe('a teacher reading the article', () => {
     ];
     for (const [key, want] of steps) {
       await page.keyboard.press(key);
-      await expect.poll(r).toBe(want);
+      await expect.poll(r, POLL).toBe(want);
       expect(await slider.getAttribute('aria-valuetext')).toBe(want);
     }
     // r = 10 (the default) sits a third of the way along, not at the far left.
     await box.fill('10');
-    await expect.poll(async () => Number(await slider.inputValue())).toBeGreaterThan(300);
+    await expect.poll(async () => Number(await slider.inputValue()), POLL).toBeGreaterThan(300);
     await box.fill('12.3');
-    await expect.poll(() => new URL(page.url()).searchParams.get('r')).toBe('12.3');
+    await expect.poll(() => new URL(page.url()).searchParams.get('r'), POLL).toBe('12.3');
     expect(await slider.getAttribute('aria-valuetext')).toBe('12.3');
   });
 
@@ -137,7 +140,7 @@ describe('a teacher reading the article', () => {
     const eye = page.locator('#controls [data-param="eye"] select');
     expect(await eye.locator('option').allTextContents()).toEqual(['at infinity', 'at a distance']);
     await eye.selectOption('near');
-    await expect.poll(() => eyeDist.locator('input[type=range]').isDisabled()).toBe(false);
+    await expect.poll(() => eyeDist.locator('input[type=range]').isDisabled(), POLL).toBe(false);
     expect(await eyeDist.locator('label').textContent()).toBe('eye distance');
     expect(new URL(page.url()).searchParams.get('eye')).toBe('near');
     const lightDist = page.locator('#controls [data-param="lightDist"]');
@@ -149,13 +152,13 @@ describe('a teacher reading the article', () => {
     await page.context().grantPermissions(['clipboard-read', 'clipboard-write']);
     await page.goto(article('?le=135&r=40'));
     await page.getByRole('spinbutton', { name: 'f (n = f·r) value' }).fill('2');
-    await expect.poll(() => new URL(page.url()).searchParams.get('f')).toBe('2');
+    await expect.poll(() => new URL(page.url()).searchParams.get('f'), POLL).toBe('2');
     await page.getByRole('button', { name: 'Copy link' }).click();
-    await expect.poll(() => page.locator('.settings-status').textContent()).toMatch(/Link copied/);
+    await expect.poll(() => page.locator('.settings-status').textContent(), POLL).toMatch(/Link copied/);
     const copied = new URL(await page.evaluate(() => navigator.clipboard.readText()));
     expect(Object.fromEntries(copied.searchParams)).toEqual({ le: '135', r: '40', f: '2' });
     await page.getByRole('button', { name: 'Reset all' }).click();
-    await expect.poll(() => new URL(page.url()).search).toBe('');
+    await expect.poll(() => new URL(page.url()).search, POLL).toBe('');
     expect(await page.getByRole('spinbutton', { name: '[L,E] value' }).inputValue()).toBe('90');
   });
 

@@ -7,16 +7,18 @@ import 'katex/dist/katex.min.css';
 import './styles.css';
 import { renderEmbedDocs } from './article/embed-docs.ts';
 import { renderElementDocs } from './article/embed-element-docs.ts';
+import { fitEquations } from './article/equations.ts';
 import { bindLiveNumbers } from './article/live.ts';
 import { mountInOrder } from './article/mount-order.ts';
 import { bindScrubs } from './article/scrub.ts';
-import { figureRow, isFigureName } from './figures/registry.ts';
+import { figureRow, isFigureName, type FigureName } from './figures/registry.ts';
 import { defaultState, type ParamName } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
 import { createPresenter, presentButton, readPresent, withPresent } from './present/present.ts';
 import { bindPrint } from './print/print.ts';
+import { settingsActions } from './ui/settings-actions.ts';
 import { showUrlNotes } from './ui/url-note.ts';
 
 /** The shared controls beside the article (fig, size and model belong to single embedded figures). */
@@ -55,9 +57,12 @@ showTheme(state.theme);
 store.subscribe((s, changed) => {
   if (changed.has('theme')) showTheme(s.theme);
 });
-document.getElementById('controls')?.append(createControls(CONTROL_PARAMS, store, 'Settings').element);
+document
+  .getElementById('controls')
+  ?.append(createControls(CONTROL_PARAMS, store, 'Settings').element, settingsActions(store, PAGE_PARAMS));
 const urlNotes = document.getElementById('url-notes');
 if (urlNotes) showUrlNotes(urlNotes, notes);
+fitEquations(document);
 bindScrubs(document, store);
 const writeUrl = (step: number | null) =>
   history.replaceState(
@@ -71,7 +76,9 @@ store.subscribe(() => writeUrl(presenter.step));
 // slow ones wait for idle time anyway); the first figure in view next, and the embedding guide once it is
 // on screen.
 bindLiveNumbers(document, store);
-const mounts = mountInOrder(document, store, () => {
+// A figure's own settings (the lab's lobes and light azimuth, Figure 5's view) get a Reset of their own.
+const own = (name: FigureName) => figureRow(name).follows.filter((n) => !CONTROL_PARAMS.includes(n));
+const mounts = mountInOrder(document, store, own, () => {
   const docs = document.getElementById('embed-docs');
   if (docs) renderEmbedDocs(docs);
   const elementDocs = document.getElementById('embed-element-docs');

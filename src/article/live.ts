@@ -43,6 +43,8 @@ export function bindLiveNumbers(root: ParentNode, store: Store): () => void {
     el.title = errorMessage(err);
   };
   const fill = (el: HTMLOutputElement, live: Live, s: Readonly<State>) => {
+    el.classList.remove('stale');
+    el.removeAttribute('aria-busy');
     try {
       el.textContent = live.text(s);
     } catch (err) {
@@ -75,8 +77,13 @@ export function bindLiveNumbers(root: ParentNode, store: Store): () => void {
   const show = (s: Readonly<State>, changed?: ReadonlySet<ParamName>) => {
     const due = outputs.filter(({ live }) => !changed || live.reads.some((n) => changed.has(n)));
     for (const o of due) {
-      if (o.live.slow) pending.add(o);
-      else fill(o.el, o.live, s);
+      if (!o.live.slow) fill(o.el, o.live, s);
+      else {
+        pending.add(o);
+        // A number still showing older settings says so (dimmed) until it is recomputed.
+        if (o.el.textContent !== '') o.el.classList.add('stale');
+        o.el.setAttribute('aria-busy', 'true');
+      }
     }
     if (pending.size === 0) return;
     // The worker's jobs in flight were asked for an older state: stop them and ask again.

@@ -7,7 +7,10 @@
 import { isFigureName, type FigureName } from '../figures/registry.ts';
 import type { Store } from '../state/store.ts';
 import { showMessage } from '../ui/message.ts';
-import { mountFigure } from '../ui/mount.ts';
+import type { ParamName } from '../state/params.ts';
+import { holdFocus, mountFigure } from '../ui/mount.ts';
+import { holdPlace, redrawMark } from '../ui/placeholder.ts';
+import { figureReset } from '../ui/settings-actions.ts';
 
 /** How near the viewport a figure starts to load: a screen above or below it. */
 const NEAR = '100% 0px';
@@ -41,8 +44,15 @@ export interface ArticleMounts {
 }
 
 /** Mounts the figures under `root` in the article's order (see the file's header); `afterFirst` runs once. */
-export function mountInOrder(root: ParentNode, store: Store, afterFirst: () => void): ArticleMounts {
+export function mountInOrder(
+  root: ParentNode,
+  store: Store,
+  own: (name: FigureName) => ParamName[],
+  afterFirst: () => void,
+): ArticleMounts {
   const figures = figuresUnder(root);
+  // Until drawn, each figure's place holds its size and says what it is drawing (placeholder.ts).
+  const placed = new Map([...figures].map(([el, name]) => [el, holdPlace(el, name)]));
   const near = new Set<HTMLElement>();
   const started = new Map<HTMLElement, Promise<unknown>>();
   const start = (el: HTMLElement): Promise<unknown> => {
@@ -50,7 +60,12 @@ export function mountInOrder(root: ParentNode, store: Store, afterFirst: () => v
     if (mounted === undefined) {
       io.unobserve(el);
       near.delete(el);
-      mounted = mountFigure(el, figures.get(el) as FigureName, store);
+      const name = figures.get(el) as FigureName;
+      const marks = { placed: placed.get(el), redrawing: redrawMark(el, name) };
+      mounted = mountFigure(el, name, store, marks).then((view) => {
+        const mine = own(name);
+        if (view && mine.length > 0) el.append(figureReset(store, mine));
+      });
       started.set(el, mounted);
     }
     return mounted;
@@ -82,6 +97,16 @@ export function mountInOrder(root: ParentNode, store: Store, afterFirst: () => v
     afterFirst();
     for (const el of figures.keys()) if (!started.has(el)) io.observe(el);
   };
+  // The keyboard reaching a waiting figure mounts it, and moving on mounts the next one ahead of it, so
+  // one Tab pass reaches every figure's controls in reading order.
+  for (const el of figures.keys()) holdFocus(el, () => start(el));
+  document.addEventListener('focusin', (e) => {
+    const at = e.target as Node;
+    const next = [...figures.keys()].find(
+      (el) => !started.has(el) && at.compareDocumentPosition(el) & Node.DOCUMENT_POSITION_FOLLOWING,
+    );
+    if (next) void start(next);
+  });
   if (first === undefined) rest();
   else void start(first).then(frameDone).then(rest);
   return {

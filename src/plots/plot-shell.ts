@@ -101,6 +101,7 @@ export async function runPlotFigure(
     update() {
       runner.request();
     },
+    idle: () => runner.idle(),
     dispose() {
       sizes.disconnect();
       runner.dispose();

@@ -1,7 +1,9 @@
 /**
- * Mounts a figure into a page element (the embed page's, or an article's [data-figure] placeholder, in
- * the order article/mount-order.ts sets), then keeps it in step with the store through the parameters its
+ * Mounts a figure into a page element (the embed page's, or an article's [data-figure] place, in the
+ * order article/mount-order.ts sets), then keeps it in step with the store through the parameters its
  * registry row follows. The element gets data-ready="true" once drawn, or a clear message in its place.
+ * In the article, each figure's place shows its placeholder until then, and a slow redraw marks the
+ * figure busy (placeholder.ts).
  */
 import type { FigureView } from '../figures/contract.ts';
 import { figureRow, type FigureName } from '../figures/registry.ts';
@@ -10,6 +12,12 @@ import type { Store } from '../state/store.ts';
 import { describeFigure } from './describe.ts';
 import { errorMessage } from './format.ts';
 import { markReady, showMessage } from './message.ts';
+
+/** What the article adds to a mount: its placeholder's remover, and the busy mark of slow redraws. */
+export interface MountMarks {
+  placed?: () => void;
+  redrawing?: (done: Promise<void>) => void;
+}
 
 /** Gives `el` the figure role and a text alternative (aria-label) that follows the state. */
 function describe(el: HTMLElement, name: FigureName, store: Store): void {
@@ -28,13 +36,20 @@ function seen(follows: ReadonlySet<ParamName>, changed: Iterable<ParamName>): Se
  * Keeps `view` in step with the store: it hears of a change only to a parameter it follows. A figure whose
  * update throws says so in its place until an update succeeds; the other views and the URL still follow.
  */
-function follow(el: HTMLElement, view: FigureView, follows: ReadonlySet<ParamName>, store: Store): void {
+function follow(
+  el: HTMLElement,
+  view: FigureView,
+  follows: ReadonlySet<ParamName>,
+  store: Store,
+  redrawing?: (done: Promise<void>) => void,
+): void {
   let failure: HTMLElement | null = null;
   const update = (s: Readonly<State>, changed: Iterable<ParamName>) => {
     const names = seen(follows, changed);
     if (names.size === 0) return;
     try {
       view.update(s, names);
+      redrawing?.(view.idle?.() ?? Promise.resolve());
       failure?.remove();
       failure = null;
     } catch (err) {
@@ -50,6 +65,7 @@ export async function mountFigure(
   el: HTMLElement,
   name: FigureName,
   store: Store,
+  marks: MountMarks = {},
 ): Promise<FigureView | null> {
   const row = figureRow(name);
   const follows = new Set<ParamName>([...row.follows, 'theme']);
@@ -61,7 +77,7 @@ export async function mountFigure(
     const mount = await loading;
     const before = store.get();
     view = await mount(el, store);
-    follow(el, view, follows, store);
+    follow(el, view, follows, store, marks.redrawing);
     // Settings changed while the figure was being drawn (a slow first draw) reach it now.
     const now = store.get();
     const missed = seen(
@@ -72,6 +88,35 @@ export async function mountFigure(
   } catch (err) {
     showMessage(el, `This figure could not be drawn: ${errorMessage(err)}`);
   }
+  marks.placed?.();
   markReady(el);
   return view;
 }
+
+/**
+ * Keeps a waiting figure's place in the tab order: the keyboard reaching it mounts it at once, and once
+ * drawn, focus moves on to its first control (if focus is still there), so one Tab pass reaches every
+ * figure's controls in reading order.
+ */
+export function holdFocus(el: HTMLElement, mountNow: () => Promise<unknown>): void {
+  el.tabIndex = 0;
+  el.addEventListener(
+    'focus',
+    () =>
+      void mountNow().then(() => {
+        const first = el.querySelector<HTMLElement>(FOCUSABLE);
+        // Focus moves on before the place stops being a tab stop (which would drop it to the body); a
+        // figure with no controls stays focused until the keyboard moves on.
+        if (document.activeElement !== el) el.removeAttribute('tabindex');
+        else if (first) {
+          first.focus();
+          el.removeAttribute('tabindex');
+        } else el.addEventListener('blur', () => el.removeAttribute('tabindex'), { once: true });
+      }),
+    { once: true },
+  );
+}
+
+/** What the keyboard can focus inside a figure. */
+export const FOCUSABLE =
+  'a[href], button:not([disabled]), input:not([disabled]), select:not([disabled]), textarea:not([disabled]), [tabindex]:not([tabindex="-1"])';

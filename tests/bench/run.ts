@@ -2,7 +2,7 @@
  * `npm run bench`: timings of the math module, printed side by side with a C -O3 baseline compiled and
  * run in the same run (tests/bench/surface.c), the slow math at its worst settings beside its goals
  * (math.ts; `--before` adds the former implementation), the npm package's sizes (package.ts), then the browser
- * benchmarks (grid.ts, surface-latency.ts, site.ts, embeds.ts, floors.ts; `npm run bench -- --node-only` skips them). Not a test
+ * benchmarks (grid.ts, surface-latency.ts, site.ts, embeds.ts, floors.ts, skim.ts; `npm run bench -- --node-only` skips them). Not a test
  * (vitest never runs it): it prints figures and PASS/FAIL lines, then exits 1 if any line FAILed so that a
  * human notices. Budget lines compare medians; the C comparison compares best against best.
  */
@@ -18,6 +18,7 @@ import { benchGrid } from './grid.ts';
 import { benchMath } from './math.ts';
 import { benchPackage } from './package.ts';
 import { benchSite } from './site.ts';
+import { benchSkim } from './skim.ts';
 import { benchSurfaceLatency } from './surface-latency.ts';
 
 /** Best and median of `runs` timed calls after `warmup` untimed ones, in ms. */
@@ -152,6 +153,7 @@ if (!process.argv.includes('--node-only')) {
     ['article load', benchSite],
     ['every figure as <renh-figure> on a docs page', benchEmbeds],
     ['the floors: ours vs bare three.js and bare Plotly, and dragging r', benchFloors],
+    ['a skimming reader: figure places on screen before they are drawn', benchSkim],
   ] as const;
   for (const [what, bench] of browserBenches) {
     console.log(`\n${what} (headless Chromium, SwiftShader):`);

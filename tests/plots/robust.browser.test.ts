@@ -211,5 +211,6 @@ describe('Figure 5 after a lost WebGL context', () => {
     await setR(original);
     expect((await settledShot(page)).equals(atOriginal)).toBe(true);
     expect(await page.locator('.figure5 .figure-message').count()).toBe(0);
-  });
+    // Five surface draws on the whole article: 45 s alone, over 120 s beside a full run's other files.
+  }, 300_000);
 });

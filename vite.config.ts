@@ -19,8 +19,8 @@ export default defineConfig(({ mode }) => ({
   plugins: [
     articleHtml(),
     plotlySource(),
-    mode === OFFLINE_MODE ? offlineEdition() : contentSecurityPolicy(),
-    renhFigureEntry(),
+    // The offline file is the article alone: no embed page beside it, so no <renh-figure> script either.
+    ...(mode === OFFLINE_MODE ? [offlineEdition()] : [contentSecurityPolicy(), renhFigureEntry()]),
   ],
   build: {
     target: 'es2022',

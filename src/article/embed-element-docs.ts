@@ -103,6 +103,12 @@ export function renderElementDocs(host: HTMLElement): void {
     ),
     framesTable(),
   );
+  // The offline edition is one file with no embed page beside it: its guide shows the snippets only.
+  if (import.meta.env.MODE === 'offline') {
+    element.replaceWith(p('(The live example needs the site served: this is the offline edition.)'));
+    frame.replaceWith(p('(The live example needs the site served: this is the offline edition.)'));
+    return;
+  }
   liveWhenNear(host, script);
 }
 

@@ -72,6 +72,8 @@ export async function mountFigure(
   let view: FigureView | null = null;
   // The module is asked for first, so that it loads while the text alternative is computed.
   const loading = row.load();
+  // data-mount marks a figure whose mounting has started; data-ready="true" follows once drawn (markReady).
+  el.dataset.mount = 'started';
   describe(el, name, store);
   try {
     const mount = await loading;

@@ -7,7 +7,7 @@
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, inject, it } from 'vitest';
 import { LIVE } from '../../src/article/live.ts';
-import { defaultState, PARAMS, type ParamName } from '../../src/state/params.ts';
+import { defaultState, PARAMS, type ParamName, type State } from '../../src/state/params.ts';
 import { formatParams } from '../../src/state/url.ts';
 import { collectErrors, useBrowser } from '../support/browser.ts';
 import { scrollArticle } from '../support/scroll-article.ts';
@@ -44,6 +44,19 @@ async function set(page: Page, name: ParamName, value: unknown): Promise<void> {
   }
 }
 
+/**
+ * The setting under which `name` applies (its control is disabled otherwise): for the eye distance a near
+ * eye, for the light distance a point light; nothing for the others.
+ */
+function context(name: ParamName): Partial<Record<ParamName, unknown>> {
+  const p = PARAMS[name];
+  const rule = 'inactive' in p ? p.inactive : undefined;
+  if (!rule) return {};
+  const other = PARAMS[rule.param as ParamName];
+  const choices = other.kind === 'choice' ? other.choices : [];
+  return { [rule.param]: choices.find((c) => c !== rule.value) };
+}
+
 /** Every live number's text on the page, by its name. */
 function liveTexts(page: Page): Promise<[string, string][]> {
   return page.$$eval('output[data-live]', (els) =>
@@ -62,8 +75,10 @@ describe('the article at the edges of the parameter table', () => {
 
   for (const name of ARTICLE_READS)
     it(`${name}: ${sweep(name).map(String).join(', ')}`, { timeout: 300_000 }, async () => {
+      const ctx = context(name);
+      for (const [n, v] of Object.entries(ctx)) await set(page, n as ParamName, v);
       for (const value of sweep(name)) {
-        const state = { ...defaultState(), [name]: value };
+        const state = { ...defaultState(), ...ctx, [name]: value } as State;
         await set(page, name, value);
         // The control reached the state: the URL, a view of it, says so.
         await expect.poll(() => new URL(page.url()).search).toBe(formatParams(state, ARTICLE_READS));
@@ -92,5 +107,6 @@ describe('the article at the edges of the parameter table', () => {
         ).toEqual([]);
         expect(errors, `${name}=${String(value)}`).toEqual([]);
       }
+      for (const n of Object.keys(ctx)) await set(page, n as ParamName, defaultState()[n as ParamName]);
     });
 });

@@ -6,7 +6,7 @@
 import { expect, inject } from 'vitest';
 import { it } from '../support/page.ts';
 
-/** Records, in the page, when each figure starts mounting (gets its role) and when it is ready. */
+/** Records, in the page, when each figure starts mounting (data-mount) and when it is ready (data-ready). */
 const RECORD = `(() => {
   const log = [];
   globalThis.__mountLog = log;
@@ -15,11 +15,11 @@ const RECORD = `(() => {
     for (const r of records) {
       const el = r.target;
       if (!(el instanceof HTMLElement) || !el.hasAttribute('data-figure')) continue;
-      if (r.attributeName === 'role' && el.getAttribute('role') === 'figure')
-        log.push({ what: 'start', k: index(el), mounting: document.querySelectorAll('[data-figure][role="figure"]:not([data-ready])').length });
+      if (r.attributeName === 'data-mount')
+        log.push({ what: 'start', k: index(el), mounting: document.querySelectorAll('[data-figure][data-mount]:not([data-ready])').length });
       if (r.attributeName === 'data-ready') log.push({ what: 'ready', k: index(el) });
     }
-  }).observe(document, { subtree: true, attributes: true, attributeFilter: ['role', 'data-ready'] });
+  }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-mount', 'data-ready'] });
 })();`;
 
 interface Entry {

@@ -78,8 +78,9 @@ function problems(c: FuzzCase, r: Report, proto: string[], errors: string[], dia
   const out: string[] = [];
   if (r.ran) out.push('a script from the URL ran');
   if (r.injected.length > 0) out.push(`injected: ${r.injected.join(', ')}`);
-  // The site's own scripts: its bundles, and the <renh-figure> element the embedding guide loads.
-  const own = (s: string) => s.startsWith('/assets/') || s === '/renh-figure.js';
+  // The site's own scripts: its bundles, the <renh-figure> element the embedding guide loads, and the
+  // classic script that explains a page opened from disk.
+  const own = (s: string) => s.startsWith('/assets/') || s === '/renh-figure.js' || s === '/file-note.js';
   if (!r.scripts.every(own)) out.push(`scripts: ${r.scripts.join(', ')}`);
   if (r.proto.join() !== proto.join() || r.polluted) out.push('Object.prototype changed');
   if (r.noteCount !== c.notes)

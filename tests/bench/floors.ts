@@ -186,7 +186,9 @@ async function drag(site: string, context: BrowserContext) {
       })();
       // Figure 5's redraws, counted from the start (the settled one may come before the drag loop ends).
       const fig = document.querySelector<HTMLElement>('[data-figure="surface"] .figure5');
-      let r = Number(slider.value),
+      // The slider is logarithmic (ui/log-scale.ts): its value is a position; the number box shows r.
+      const box = document.querySelector<HTMLInputElement>('#controls [data-param="r"] input[type=number]');
+      let pos = Number(slider.value),
         draws = 0,
         drawnR = NaN,
         drawnAt = NaN;
@@ -197,11 +199,12 @@ async function drag(site: string, context: BrowserContext) {
       });
       const start = performance.now();
       while (performance.now() - start < dragMs) {
-        r += 0.5;
-        slider.value = String(r);
+        pos = (pos + 2) % 1000;
+        slider.value = String(pos);
         slider.dispatchEvent(new Event('input', { bubbles: true }));
         await new Promise((res) => setTimeout(res, 16));
       }
+      const r = Number(box?.value);
       const end = performance.now();
       const duringDrag = draws;
       dragging = false;

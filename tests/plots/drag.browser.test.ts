@@ -38,7 +38,10 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
       }),
     );
     watch.observe(fig, { attributes: true, attributeFilter: ['aria-busy'] });
-    let r = Number(slider.value);
+    // The slider is logarithmic (ui/log-scale.ts): its value is a position; the number box shows r.
+    const box = document.querySelector<HTMLInputElement>('#controls [data-param="r"] input[type=number]');
+    if (!box) throw new Error('no r number box');
+    let pos = Number(slider.value);
     const settled = (final: number) =>
       new Promise<void>((resolve) => {
         const on = (e: Event) => {
@@ -48,15 +51,15 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
         };
         fig.addEventListener('figure-drawn', on);
       });
-    let done: Promise<void> = Promise.resolve();
     for (let k = 0; k < 40; k++) {
-      r += 0.5;
-      done = settled(r);
-      slider.value = String(r);
+      pos += 2;
+      slider.value = String(pos);
       slider.dispatchEvent(new Event('input', { bubbles: true }));
-      await new Promise((res) => setTimeout(res, 16));
+      if (k < 39) await new Promise((res) => setTimeout(res, 16));
     }
-    await done;
+    // Figure 5 waits for the control to settle, so the final draw comes after this.
+    const r = Number(box.value);
+    await settled(r);
     // The mark comes off when the runner finishes the draw, just after its figure-drawn event.
     await new Promise((res) => setTimeout(res, 50));
     watch.disconnect();

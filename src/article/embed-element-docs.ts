@@ -45,15 +45,18 @@ function framesTable(): HTMLTableElement {
   return table;
 }
 
-/** Renders the element's and the iframe's guide into `host`, with live examples served from this site. */
-export function renderElementDocs(host: HTMLElement): void {
-  const script = new URL('renh-figure.js', location.href).href;
-  const embed = new URL('embed.html', location.href).href;
-  const element = document.createElement('renh-figure');
-  element.setAttribute('fig', 'sphere');
-  element.setAttribute('le', '120');
-  element.setAttribute('r', '20');
-  element.setAttribute('height', '240');
+/** Whether this is the offline edition (npm run build:offline), which has no embed page to frame. */
+const OFFLINE = import.meta.env.MODE === 'offline';
+
+/** What stands for a live example in the offline edition. */
+function offlineNote(): HTMLParagraphElement {
+  return Object.assign(document.createElement('p'), {
+    textContent: '(The live example needs the site served; this is the offline edition.)',
+  });
+}
+
+/** The guide's live iframe example: Table 1's curve, loaded when it nears the view. */
+function exampleFrame(embed: string): HTMLIFrameElement {
   const frame = document.createElement('iframe');
   frame.src = `${embed}?fig=fcurve&theme=light`;
   frame.loading = 'lazy';
@@ -62,6 +65,20 @@ export function renderElementDocs(host: HTMLElement): void {
   frame.height = '320';
   frame.style.border = '0';
   frame.style.maxWidth = '100%';
+  return frame;
+}
+
+/** Renders the element's and the iframe's guide into `host`, with live examples served from this site. */
+export function renderElementDocs(host: HTMLElement): void {
+  const script = new URL('renh-figure.js', location.href).href;
+  const embed = new URL('embed.html', location.href).href;
+  // The offline edition is one file with no embed page beside it: its guide shows the snippets only.
+  const element = OFFLINE ? offlineNote() : document.createElement('renh-figure');
+  element.setAttribute('fig', 'sphere');
+  element.setAttribute('le', '120');
+  element.setAttribute('r', '20');
+  element.setAttribute('height', '240');
+  const frame = OFFLINE ? offlineNote() : exampleFrame(embed);
   const h3 = (t: string) => Object.assign(document.createElement('h3'), { textContent: t });
   const p = (t: string) => Object.assign(document.createElement('p'), { textContent: t });
   host.replaceChildren(
@@ -103,13 +120,7 @@ export function renderElementDocs(host: HTMLElement): void {
     ),
     framesTable(),
   );
-  // The offline edition is one file with no embed page beside it: its guide shows the snippets only.
-  if (import.meta.env.MODE === 'offline') {
-    element.replaceWith(p('(The live example needs the site served: this is the offline edition.)'));
-    frame.replaceWith(p('(The live example needs the site served: this is the offline edition.)'));
-    return;
-  }
-  liveWhenNear(host, script);
+  if (!OFFLINE) liveWhenNear(host, script);
 }
 
 /** Loads the element's script (which renders the live <renh-figure>) once the guide comes within a screen of view. */

@@ -62,8 +62,17 @@ async function shown(page: Page, q: string): Promise<{ png: string; text: string
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.waitForTimeout(300);
   const root = page.locator('#figure');
+  // A figure that fits itself to the frame may lay out once more after its first frame: the picture is the
+  // one that two screenshots in a row agree on.
+  let png = (await root.screenshot()).toString('base64');
+  for (let k = 0; k < 5; k++) {
+    await page.waitForTimeout(200);
+    const again = (await root.screenshot()).toString('base64');
+    if (again === png) break;
+    png = again;
+  }
   return {
-    png: (await root.screenshot()).toString('base64'),
+    png,
     text: (await root.innerText()).replace(/\s+/g, ' '),
     label: (await root.locator('[role="figure"]').first().getAttribute('aria-label')) ?? '',
   };

@@ -135,7 +135,7 @@ function runNode(file: string): Printed {
 }
 
 describe('the packed package', () => {
-  it('holds the built modules, their types, README, LICENSE and package.json only, under 60 kB', () => {
+  it('holds the built modules, their types, README, LICENSE and package.json only, under 70 kB', () => {
     expect(packed.files).toEqual(
       [
         'LICENSE',
@@ -146,7 +146,8 @@ describe('the packed package', () => {
         ),
       ].sort(),
     );
-    expect(packed.size).toBeLessThan(60_000);
+    // The README travels in the package (a third of it): the budget grows with the README, not the code.
+    expect(packed.size).toBeLessThan(70_000);
     for (const name of ['index.js', 'glsl.js']) {
       const text = readFileSync(join(installed.packageDir, 'dist-lib', name), 'utf8');
       expect(text, `${name} loads from a static path: it imports nothing`).not.toMatch(

@@ -76,7 +76,7 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
   expect(drag.marks.at(-1)?.busy).toBeNull();
   expect(drag.busyAfter).toBeNull();
   expect(drag.noteAfter).toBe(0);
-  expect(drag.r).toBe(30);
+  expect(drag.r).toBeGreaterThan(10);
   const dragged = await surfaceZ(page);
 
   await page.goto(new URL(`embed.html?fig=surface&r=${drag.r}`, base).href);

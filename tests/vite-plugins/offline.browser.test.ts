@@ -40,7 +40,9 @@ describe('the offline edition', () => {
   it('is one file that loads nothing from elsewhere, and its policy allows its script by hash', () => {
     expect(readdirSync(outDir)).toEqual(['index.html']);
     const html = readFileSync(join(outDir, 'index.html'), 'utf8');
-    expect(html).not.toMatch(/<(script|link|img)[^>]+(src|href)="(?!data:|#)/);
+    // The page's own tags, not the text of its inline script (whose embedding guide quotes a <script src>).
+    const tags = html.replace(/(<script\b[^>]*>)[\s\S]*?<\/script>/g, '$1</script>');
+    expect(tags).not.toMatch(/<(script|link|img)[^>]+(src|href)="(?!data:|#)/);
     expect(html).toContain(`content="${offlinePolicy(scriptHash(inlineScript(html)))}"`);
     // The note for the plain build opened from disk has no business here, nor has a font fallback.
     expect(html).not.toContain('file-note.js');

@@ -80,7 +80,8 @@ describe('on the article', () => {
     const draws = await changes(200);
     const after = await heap();
     expect(canvases).toBeGreaterThan(0);
-    expect(draws).toBeGreaterThan(5);
+    // Figure 5 waits for the controls to settle (settlePacing), so it draws far fewer times than they change.
+    expect(draws).toBeGreaterThanOrEqual(1);
     expect(draws).toBeLessThan(200);
     expect(await page.locator('canvas').count()).toBe(canvases);
     // Plotly's caches (of tick labels, for one) still grow a little at first, then level off: measured

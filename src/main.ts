@@ -10,9 +10,10 @@ import { renderElementDocs } from './article/embed-element-docs.ts';
 import { fitEquations } from './article/equations.ts';
 import { bindLiveNumbers } from './article/live.ts';
 import { mountInOrder } from './article/mount-order.ts';
+import { CONTROL_PARAMS, pageParams } from './article/page-params.ts';
 import { bindScrubs } from './article/scrub.ts';
 import { figureRow, isFigureName, type FigureName } from './figures/registry.ts';
-import { defaultState, type ParamName } from './state/params.ts';
+import { defaultState } from './state/params.ts';
 import { createStore } from './state/store.ts';
 import { formatParams, parseParams } from './state/url.ts';
 import { createControls } from './ui/controls.ts';
@@ -21,29 +22,11 @@ import { bindPrint } from './print/print.ts';
 import { settingsActions } from './ui/settings-actions.ts';
 import { showUrlNotes } from './ui/url-note.ts';
 
-/** The shared controls beside the article (fig, size and model belong to single embedded figures). */
-const CONTROL_PARAMS: ParamName[] = [
-  'le',
-  'r',
-  'f',
-  'cutoff',
-  'eye',
-  'eyeDist',
-  'light',
-  'lightDist',
-  'theme',
-];
-
-/** What the page's URL holds: the shared settings and whatever the page's figures follow (their registry rows). */
-function pageParams(): ParamName[] {
-  const names = new Set<ParamName>(CONTROL_PARAMS);
-  for (const el of document.querySelectorAll<HTMLElement>('[data-figure]')) {
-    const fig = el.dataset.figure ?? '';
-    if (isFigureName(fig)) for (const n of figureRow(fig).follows) names.add(n);
-  }
-  return [...names];
-}
-const PAGE_PARAMS = pageParams();
+/** The article's figures, by their places' data-figure names. */
+const ARTICLE_FIGURES = [...document.querySelectorAll<HTMLElement>('[data-figure]')]
+  .map((el) => el.dataset.figure ?? '')
+  .filter(isFigureName);
+const PAGE_PARAMS = pageParams(ARTICLE_FIGURES);
 
 // The modules run: the note for a page opened from disk (public/file-note.js) does not apply.
 document.getElementById('file-note')?.remove();

@@ -6,24 +6,23 @@
  * it): the figure an embed shows and how many notes the page gives.
  */
 import fc from 'fast-check';
-import { FIGURE_NAMES, type FigureName } from '../../src/figures/names.ts';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { pageParams } from '../../src/article/page-params.ts';
+import { FIGURE_NAMES, isFigureName, type FigureName } from '../../src/figures/names.ts';
 import { PARAMS, urlKey, type ParamName } from '../../src/state/params.ts';
 
-/** The parameters the article reads from its URL (src/main.ts); the others get a "does not apply" note. */
-export const ARTICLE_READS: readonly ParamName[] = [
-  'le',
-  'r',
-  'f',
-  'cutoff',
-  'eye',
-  'eyeDist',
-  'light',
-  'lightDist',
-  'theme',
-  'az',
-  'lobe',
-  'view',
-];
+/** The figures the article's sections place (src/article/sections/*.html). */
+const SECTIONS = fileURLToPath(new URL('../../src/article/sections/', import.meta.url));
+const ARTICLE_FIGURES = readdirSync(SECTIONS)
+  .filter((f) => f.endsWith('.html'))
+  .flatMap((f) => [...readFileSync(join(SECTIONS, f), 'utf8').matchAll(/data-figure="([a-z0-9]+)"/g)])
+  .map((m) => m[1] as string)
+  .filter(isFigureName);
+
+/** The parameters the article reads from its URL (as src/main.ts works them out); the others get a "does not apply" note. */
+export const ARTICLE_READS: readonly ParamName[] = pageParams(ARTICLE_FIGURES);
 
 /** What a script from the URL would set if it ran, and the marks markup from the URL would leave. */
 export const RAN = '__fuzzRan';

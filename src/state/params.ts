@@ -49,6 +49,11 @@ export interface ChoiceParam<T extends string = string> extends UrlKey {
 
 export type Param = NumberParam | BooleanParam | ChoiceParam;
 
+/** An eye or light distance (the paper's finite-distance case, in sphere radii), unused while `inactive` holds. */
+function distance(label: string, inactive: NonNullable<Inactive['inactive']>): NumberParam {
+  return { kind: 'number', label, default: 5, min: 1.5, max: 20, step: 0.1, unit: '', log: 1.5, inactive };
+}
+
 /** Every setting, with Figure 5's defaults: [L,E] = 90°, r = 10, f = 4, no N·L cut-off. */
 export const PARAMS = {
   le: {
@@ -80,17 +85,7 @@ export const PARAMS = {
     choices: ['inf', 'near'],
     words: { inf: 'at infinity', near: 'at a distance' },
   },
-  eyeDist: {
-    kind: 'number',
-    label: 'eye distance',
-    default: 5,
-    min: 1.5,
-    max: 20,
-    step: 0.1,
-    unit: '',
-    log: 1.5,
-    inactive: { param: 'eye', value: 'inf', reason: 'the eye is at infinity' },
-  },
+  eyeDist: distance('eye distance', { param: 'eye', value: 'inf', reason: 'the eye is at infinity' }),
   az: { kind: 'number', label: 'light azimuth', default: 0, min: -180, max: 180, step: 1, unit: '°' },
   light: {
     kind: 'choice',
@@ -99,17 +94,11 @@ export const PARAMS = {
     choices: ['directional', 'point'],
     words: { directional: 'directional, at infinity', point: 'a point at a distance' },
   },
-  lightDist: {
-    kind: 'number',
-    label: 'light distance',
-    default: 5,
-    min: 1.5,
-    max: 20,
-    step: 0.1,
-    unit: '',
-    log: 1.5,
-    inactive: { param: 'light', value: 'directional', reason: 'the light is directional' },
-  },
+  lightDist: distance('light distance', {
+    param: 'light',
+    value: 'directional',
+    reason: 'the light is directional',
+  }),
   model: { kind: 'choice', label: 'model', default: 're', choices: ['re', 'nh', 'error'] },
   lobe: {
     kind: 'choice',

@@ -42,15 +42,20 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
     const box = document.querySelector<HTMLInputElement>('#controls [data-param="r"] input[type=number]');
     if (!box) throw new Error('no r number box');
     let pos = Number(slider.value);
-    const settled = (final: number) =>
-      new Promise<void>((resolve) => {
-        const on = (e: Event) => {
-          if ((e as CustomEvent<{ r: number }>).detail.r !== final) return;
-          fig.removeEventListener('figure-drawn', on);
-          resolve();
-        };
-        fig.addEventListener('figure-drawn', on);
-      });
+    // Every draw's r, from the start of the drag: on a loaded machine a pause between two inputs can pass
+    // for a settled control and draw an intermediate r, which may already be the final one (two slider
+    // positions can round to the same r, and then no further draw comes).
+    let drawnR: number | null = null;
+    fig.addEventListener('figure-drawn', (e) => {
+      drawnR = (e as CustomEvent<{ r: number }>).detail.r;
+    });
+    const settled = async (final: number) => {
+      const until = performance.now() + 120_000;
+      while (!(drawnR === final && fig.getAttribute('aria-busy') === null)) {
+        if (performance.now() > until) throw new Error(`Figure 5 never drew r = ${final} (last drawn ${drawnR})`);
+        await new Promise((res) => setTimeout(res, 50));
+      }
+    };
     for (let k = 0; k < 40; k++) {
       pos += 2;
       slider.value = String(pos);
@@ -59,6 +64,8 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
     }
     // Figure 5 waits for the control to settle, so the final draw comes after this.
     const r = Number(box.value);
+    // Let the control settle (150 ms without input) before looking for the final draw.
+    await new Promise((res) => setTimeout(res, 300));
     await settled(r);
     // The mark comes off when the runner finishes the draw, just after its figure-drawn event.
     await new Promise((res) => setTimeout(res, 50));

@@ -40,9 +40,15 @@ showTheme(state.theme);
 store.subscribe((s, changed) => {
   if (changed.has('theme')) showTheme(s.theme);
 });
-document
-  .getElementById('controls')
-  ?.append(createControls(CONTROL_PARAMS, store, 'Settings').element, settingsActions(store, PAGE_PARAMS));
+document.getElementById('controls')?.append(
+  createControls(
+    CONTROL_PARAMS,
+    store,
+    'Settings',
+    ARTICLE_FIGURES.map((f) => figureRow(f).follows),
+  ).element,
+  settingsActions(store, PAGE_PARAMS),
+);
 const urlNotes = document.getElementById('url-notes');
 if (urlNotes) showUrlNotes(urlNotes, notes);
 fitEquations(document);

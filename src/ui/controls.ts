@@ -23,11 +23,23 @@ interface Control {
   show: (s: Readonly<State>) => void;
 }
 
-/** Why setting `name` does not apply in state `s` (its table's `inactive` rule), or null when it does. */
-export function inactiveReason(name: ParamName, s: Readonly<State>): string | null {
+/**
+ * Why setting `name` does not apply in state `s` (its table's `inactive` rule), or null when it does. It
+ * applies whenever one of `readers` (the parameter lists of the figures these controls serve) follows it
+ * but not its switch: such a figure reads it whatever the switch says (the distance figure's eye distance).
+ */
+export function inactiveReason(
+  name: ParamName,
+  s: Readonly<State>,
+  readers: readonly (readonly ParamName[])[] = [],
+): string | null {
   const p: Param = PARAMS[name];
   const rule = 'inactive' in p ? p.inactive : undefined;
-  return rule && String(s[rule.param as ParamName]) === rule.value ? rule.reason : null;
+  if (!rule || String(s[rule.param as ParamName]) !== rule.value) return null;
+  const readAnyway = readers.some(
+    (follows) => follows.includes(name) && !follows.includes(rule.param as ParamName),
+  );
+  return readAnyway ? null : rule.reason;
 }
 
 /** The keys a log slider handles itself, and the value each moves to from `v`. */
@@ -111,7 +123,7 @@ function numberControl(name: ParamName, p: NumberParam, store: Store, row: HTMLE
 }
 
 /** One control row for `name`; returns the row and a function that shows a state's value in it. */
-function control(name: ParamName, store: Store): Control {
+function control(name: ParamName, store: Store, readers: readonly (readonly ParamName[])[]): Control {
   const p: Param = PARAMS[name];
   const id = `ctl-${name}-${++uid}`;
   const row = document.createElement('div');
@@ -123,7 +135,7 @@ function control(name: ParamName, store: Store): Control {
   row.append(label);
   /** Disables the inputs of a setting that does not apply, and says why in its label. */
   const applies = (inputs: HTMLInputElement[], s: Readonly<State>) => {
-    const why = inactiveReason(name, s);
+    const why = inactiveReason(name, s, readers);
     for (const input of inputs) input.disabled = why !== null;
     row.classList.toggle('control-inactive', why !== null);
     label.textContent = why === null ? p.label : `${p.label} (not used: ${why})`;
@@ -148,18 +160,22 @@ function control(name: ParamName, store: Store): Control {
   return { row, show: (s) => void (select.value = String(s[name])) };
 }
 
-/** A fieldset of controls for `names`, bound to `store`; returns it and an unsubscribe function. */
+/**
+ * A fieldset of controls for `names`, bound to `store`; returns it and an unsubscribe function. `readers`
+ * are the parameter lists of the figures the controls serve (which settings apply: inactiveReason).
+ */
 export function createControls(
   names: readonly ParamName[],
   store: Store,
   legend = 'Settings',
+  readers: readonly (readonly ParamName[])[] = [],
 ): { element: HTMLFieldSetElement; dispose: () => void } {
   const element = document.createElement('fieldset');
   element.className = 'controls';
   const lg = document.createElement('legend');
   lg.textContent = legend;
   element.append(lg);
-  const rows = names.map((n) => control(n, store));
+  const rows = names.map((n) => control(n, store, readers));
   for (const { row, show } of rows) {
     element.append(row);
     show(store.get());

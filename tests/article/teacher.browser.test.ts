@@ -130,22 +130,30 @@ describe('a teacher reading the article', () => {
     expect(await slider.getAttribute('aria-valuetext')).toBe('12.3');
   });
 
-  it('disables the eye and light distances while unused, says why, and names the options in words', async ({
+  it('disables a distance only while no figure uses it, says why, and names the options in words', async ({
     page,
   }) => {
     await page.goto(article());
+    // The eye is at infinity, but the distance figure on the page reads the eye distance anyway.
     const eyeDist = page.locator('#controls [data-param="eyeDist"]');
-    expect(await eyeDist.locator('input[type=range]').isDisabled()).toBe(true);
-    expect(await eyeDist.locator('label').textContent()).toMatch(/not used: the eye is at infinity/);
+    expect(await page.locator('[data-figure="distance"]').count()).toBe(1);
+    expect(await eyeDist.locator('input[type=range]').isDisabled()).toBe(false);
+    expect(await eyeDist.locator('label').textContent()).toBe('eye distance');
     const eye = page.locator('#controls [data-param="eye"] select');
     expect(await eye.locator('option').allTextContents()).toEqual(['at infinity', 'at a distance']);
-    await eye.selectOption('near');
-    await expect.poll(() => eyeDist.locator('input[type=range]').isDisabled(), POLL).toBe(false);
-    expect(await eyeDist.locator('label').textContent()).toBe('eye distance');
-    expect(new URL(page.url()).searchParams.get('eye')).toBe('near');
+    // The light distance is read by no figure while the light is directional.
     const lightDist = page.locator('#controls [data-param="lightDist"]');
     expect(await lightDist.locator('input[type=number]').isDisabled()).toBe(true);
-    expect(await lightDist.locator('label').textContent()).toMatch(/the light is directional/);
+    expect(await lightDist.locator('label').textContent()).toMatch(/not used: the light is directional/);
+    const light = page.locator('#controls [data-param="light"] select');
+    expect(await light.locator('option').allTextContents()).toEqual([
+      'directional, at infinity',
+      'a point at a distance',
+    ]);
+    await light.selectOption('point');
+    await expect.poll(() => lightDist.locator('input[type=number]').isDisabled(), POLL).toBe(false);
+    expect(await lightDist.locator('label').textContent()).toBe('light distance');
+    expect(new URL(page.url()).searchParams.get('light')).toBe('point');
   });
 
   it('copies the link of exactly what is shown, and Reset puts every setting back', async ({ page }) => {

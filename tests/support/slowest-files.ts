@@ -1,8 +1,8 @@
 /** A vitest reporter that prints, after a run, the test files that took longest (import + tests). */
 import type { Reporter, TestModule } from 'vitest/node';
 
-/** How many files it lists. */
-const SHOWN = 8;
+/** How many files it lists: 8, or $SLOWEST_FILES (a number, or `all`). */
+const SHOWN = process.env.SLOWEST_FILES === 'all' ? Infinity : Number(process.env.SLOWEST_FILES) || 8;
 
 export default class SlowestFiles implements Reporter {
   onTestRunEnd(modules: ReadonlyArray<TestModule>): void {

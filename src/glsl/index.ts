@@ -36,10 +36,8 @@ export const ehDot: string = ehDotChunk;
 export const phongSpecular: string = phongSpecularChunk;
 /** `float blinnSpecular(float nh, float n, float nl, bool cutoff)`: (N·H)^n, eq. 2. Needs clampedPow. */
 export const blinnSpecular: string = blinnSpecularChunk;
-/**
- * `float pixelError(float re, float nh, float r, float f, float nl, bool cutoff)`: Figure 5's
- * 255((R·E)^r − (N·H)^{fr}). Needs phongSpecular and blinnSpecular.
- */
+// Needs phongSpecular and blinnSpecular.
+/** `float pixelError(float re, float nh, float r, float f, float nl, bool cutoff)`: Figure 5's Y = 255((R·E)^r − (N·H)^{fr}). */
 export const pixelError: string = pixelErrorChunk;
 /** `const float PI`, used by the normalised lobes below. */
 export const PI: string = piChunk;

@@ -13,11 +13,10 @@ export interface CurveSet {
   paperY: number[];
 }
 
-/**
- * ρ from 0° towards 90° for eq. 5: evenly in log(90° − ρ) near the pole where f grows without bound,
- * so the last sample is 90°·10^−3 short of it. `count` ≥ 2 samples.
- */
+/** `count` ≥ 2 values of ρ from 0° towards 90° for eq. 5, even in log(90° − ρ). */
 export function rhoTowards90(count = 240): number[] {
+  // Even in log(90° − ρ) near the pole, where f grows without bound, so the last sample is 90°·10^−3 short
+  // of it.
   return Array.from({ length: count }, (_, k) => 90 * (1 - 10 ** ((-3 * k) / (count - 1))));
 }
 

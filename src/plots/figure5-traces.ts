@@ -24,10 +24,9 @@ export interface Figure5Data {
   marker: { phiDeg: number; thetaDeg: number; y: number } | null;
 }
 
-/**
- * The spheres' colour map (shaders/colormap.ts) over Y = −255..255 (also the finite-eye figure's): blue where
- * N.H is brighter, red where R.E is, white at 0, so a hovered normal has one colour on the spheres and here.
- */
+// Also the finite-eye figure's: blue where N.H is brighter, red where R.E is, white at 0, so a hovered
+// normal has one colour on the spheres and here.
+/** The spheres' colour map (shaders/colormap.ts) over Y = −255..255, as a Plotly colour scale. */
 export const COLORSCALE = plotlyColorscale();
 /** The colour scale's fixed range (the same Y, the same colour, whatever the surface's extremes). */
 export const COLOR_RANGE = { cmin: DIVERGING_RANGE.min, cmax: DIVERGING_RANGE.max };
@@ -88,11 +87,9 @@ function angleAxis(title: string, colors: PlotColors): Layout {
   };
 }
 
-/**
- * Figure 5 in 3-D: the surface of Y, with the hover of φ, θ, N, ρ, ν and Y and contour lines every 10°;
- * in a `narrow` column (a phone) the colour bar goes under the plot.
- */
+/** Figure 5 in 3-D: the surface of Y with its hover (φ, θ, N, ρ, ν, Y) and contours every 10°. */
 export function surfaceTraces(d: Figure5Data, narrow = false): Trace[] {
+  // In a `narrow` column (a phone) the colour bar goes under the plot.
   return [
     {
       type: 'surface',
@@ -114,11 +111,9 @@ export function surfaceTraces(d: Figure5Data, narrow = false): Trace[] {
   ];
 }
 
-/**
- * The 3-D scene's two marks, as scene annotations (drawn in SVG at their projected points, so they cost
- * no WebGL program): the extreme of maxPixelError with its value, and the normal hovered on a sphere.
- */
+/** The 3-D scene's two marks: maxPixelError's extreme with its value, and the normal hovered elsewhere. */
 export function surfaceMarks(d: Figure5Data, colors: PlotColors): Layout[] {
+  // Scene annotations are drawn in SVG at their projected points, so they cost no WebGL program.
   const e = d.extreme;
   return [
     {
@@ -154,13 +149,10 @@ export function surfaceMarks(d: Figure5Data, colors: PlotColors): Layout[] {
   ];
 }
 
-/**
- * Figure 5's 3-D layout: axis titles with units, the paper's orientation, the camera kept on updates,
- * and the marks of surfaceMarks. The size comes from the graph div's CSS (plots.css), so an embedded
- * figure fills its frame; in a `narrow` one (a phone) the camera stands further back so that the whole
- * box fits across.
- */
+/** Figure 5's 3-D layout: axis titles with units, the paper's orientation, the camera kept, the marks. */
 export function surfaceLayout(d: Figure5Data, colors: PlotColors, narrow = false): Layout {
+  // The size comes from the graph div's CSS (plots.css), so an embedded figure fills its frame; in a
+  // `narrow` one (a phone) the camera stands further back so that the whole box fits across.
   const back = narrow ? 1.5 : 1;
   return {
     uirevision: 'figure5',

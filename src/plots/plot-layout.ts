@@ -48,11 +48,9 @@ export const COMPACT_BELOW = { width: 420, height: 280 } as const;
 /** Below this graph width or height the legend goes too: the lines keep the little room there is. */
 const NO_LEGEND_BELOW = { width: 300, height: 200 } as const;
 
-/**
- * An axis or panel title without its parenthesis ("error (pixel levels)" → "error"), cut to `max`
- * characters with an ellipsis.
- */
+/** An axis or panel title without its parenthesis, cut to `max` characters with an ellipsis. */
 export function shortTitle(text: string, max = Infinity): string {
+  // "error (pixel levels)" → "error".
   const short = text.replace(/\s*\([^)]*\)\s*$/, '') || text;
   return short.length <= max ? short : `${short.slice(0, Math.max(1, max - 1)).trimEnd()}…`;
 }
@@ -74,12 +72,11 @@ function compactAxis(a: Layout, max: number): Layout {
   };
 }
 
-/**
- * `layout` for a graph of w × h CSS px: unchanged in a graph of COMPACT_BELOW or more; in a smaller one
- * small type, short titles, four ticks an axis and narrow margins, the legend in one small line at the
- * foot, or none in the smallest graphs (an embed's 240×180 frame), so that no label is clipped or overlaps.
- */
+/** `layout` for a graph of w × h CSS px: as it is from COMPACT_BELOW up, compact below it. */
 export function compactLayout(layout: Layout, w: number, h: number): Layout {
+  // Compact: small type, short titles, four ticks an axis, narrow margins, the legend in one small line at
+  // the foot or none in the smallest graphs (an embed's 240×180 frame), so that no label is clipped or
+  // overlaps.
   if (w === 0 || h === 0 || (w >= COMPACT_BELOW.width && h >= COMPACT_BELOW.height)) return layout;
   const out: Layout = { ...layout };
   for (const key of Object.keys(layout))

@@ -10,14 +10,12 @@ import { loadPlotly, plotConfig, purgePlot } from './plotly.ts';
 import './plots.css';
 import './beyond.css';
 
-/**
- * How an expensive figure's redraws are paced while a slider is dragged (createRedrawRunner's pacing):
- * Figure 5's WebGL surface, the distance sweep and the best-factor curves each cost one long frame or
- * more, so during a drag they wait until the control settles (no input for 150 ms) and are marked as
- * updating meanwhile (updatingMark). The cheap views (the spheres, the readouts, the small 2-D plots)
- * follow the drag live.
- */
+/** The pacing of an expensive figure's redraws during a drag: after the control settles, marked meanwhile. */
 export function settlePacing(mark: (on: boolean) => void): Pacing {
+  // Figure 5's WebGL surface, the distance sweep and the best-factor curves each cost one long frame or
+  // more, so during a drag they wait until the control settles (no input for 150 ms) and are marked as
+  // updating meanwhile (updatingMark). The cheap views (the spheres, the readouts, the small 2-D plots)
+  // follow the drag live.
   return { quietMs: 150, maxWaitMs: Infinity, onWaiting: mark };
 }
 
@@ -26,11 +24,9 @@ export interface PlotShell extends FigureShell {
   graphs: HTMLElement[];
 }
 
-/**
- * Builds a figure shell with a graph div per class of `graphs`, appended to `root`. The graphs take their
- * size from CSS (plots.css, beyond.css), as every plot here does.
- */
+/** A figure shell with a graph div per class of `graphs`, appended to `root`. */
 export function plotShell(root: HTMLElement, className: string, graphs: readonly string[] = ['']): PlotShell {
+  // The graphs take their size from CSS (plots.css, beyond.css), as every plot here does.
   const gds = graphs.map((cls) => {
     const gd = document.createElement('div');
     gd.className = `plot-graph ${cls}`.trim();
@@ -58,15 +54,14 @@ export function isCompact(gd: HTMLElement): boolean {
   return w > 0 && h > 0 && (w < COMPACT_BELOW.width || h < COMPACT_BELOW.height);
 }
 
-/**
- * Draws `figure()` in the shell's one graph, and again on every update: live (one draw at a time, of the
- * newest state), or, for an expensive figure (`settle`), once a dragged control settles (settlePacing).
- */
+/** Draws `figure()` in the shell's one graph, and again on every update (live, or settled if `settle`). */
 export async function runPlotFigure(
   shell: PlotShell,
   figure: () => Promise<{ traces: Trace[]; layout: Layout }> | { traces: Trace[]; layout: Layout },
   settle = false,
 ): Promise<FigureView> {
+  // Live: one draw at a time, of the newest state; an expensive figure (`settle`) redraws once a dragged
+  // control settles (settlePacing).
   const gd = shell.graphs[0] as HTMLElement;
   let Plotly: PlotlyStatic | null = null,
     revision = 0,

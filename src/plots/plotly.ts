@@ -24,13 +24,11 @@ export function loadPlotly3d(): Promise<PlotlyStatic> {
   return loading3d;
 }
 
-/**
- * Plotly's options for every plot here: resizes with the page, no logo, no editing, a short toolbar
- * (zoom, reset and download stay; selection tools a reader has no use for would only add stops to the
- * keyboard's tab order), and WebGL drawn at the screen's pixel ratio (Plotly's default of 2 quadruples the
- * pixels on ordinary screens).
- */
+/** Plotly's options for every plot here: responsive, no logo, no editing, a short toolbar, pixel ratio 1×. */
 export function plotConfig(): Record<string, unknown> {
+  // The toolbar keeps zoom, reset and download: selection tools a reader has no use for would only add stops
+  // to the keyboard's tab order. WebGL is drawn at the screen's pixel ratio (Plotly's default of 2
+  // quadruples the pixels on ordinary screens).
   return {
     responsive: true,
     displaylogo: false,
@@ -79,14 +77,12 @@ function glScenes(gd: HTMLElement): GlScene[] {
   return ids.flatMap((id) => full?.[id]?._scene ?? []);
 }
 
-/**
- * Purges a graph div and frees the WebGL contexts of its canvases at once (Plotly leaves them to the
- * garbage collector, and a browser keeps only about 16 alive). A 3-D scene whose context is lost has a
- * recovery pending, which polls scene.glplot.gl every frame and throws once purge has set glplot to null:
- * such a scene is left a stand-in that ends the poll on its next frame without drawing (Plotly's
- * scene.plot returns at once on a plot whose context was lost).
- */
+/** Purges a graph div and frees the WebGL contexts of its canvases at once. */
 export function purgePlot(Plotly: PlotlyStatic, gd: HTMLElement): void {
+  // Plotly leaves them to the garbage collector, and a browser keeps only about 16 alive. A 3-D scene whose
+  // context is lost has a recovery pending, which polls scene.glplot.gl every frame and throws once purge
+  // has set glplot to null: such a scene is left a stand-in that ends the poll on its next frame without
+  // drawing (Plotly's scene.plot returns at once on a plot whose context was lost).
   const canvases = [...gd.querySelectorAll('canvas')];
   const recovering = glScenes(gd).filter((s) => s.glplot?.contextLost === true);
   Plotly.purge(gd);
@@ -100,13 +96,11 @@ export function purgePlot(Plotly: PlotlyStatic, gd: HTMLElement): void {
   }
 }
 
-/**
- * Keeps a graph div's WebGL plots restorable: a browser gives a lost context back only if the loss's
- * event was cancelled, which Plotly's 3-D scene does not do (it would wait forever for a context that
- * never returns). With the event cancelled, Plotly redraws the scene by itself, pixel for pixel, once
- * the context is back. Returns the function that stops listening.
- */
+/** Keeps a graph div's WebGL plots restorable after a lost context; returns the function that stops it. */
 export function keepRestorable(gd: HTMLElement): () => void {
+  // A browser gives a lost context back only if the loss's event was cancelled, which Plotly's 3-D scene
+  // does not do (it would wait forever for a context that never returns). With the event cancelled, Plotly
+  // redraws the scene by itself, pixel for pixel, once the context is back.
   const lost = (e: Event) => e.preventDefault();
   gd.addEventListener('webglcontextlost', lost, true);
   return () => gd.removeEventListener('webglcontextlost', lost, true);

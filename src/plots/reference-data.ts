@@ -78,11 +78,10 @@ function extent(g: (x: number) => number, sign: 1 | -1, limit: number): number {
   return outside;
 }
 
-/**
- * the R.E, N.H and Beckmann lobes along one circle through H for [L,E], r and f, over the
- * range where any of them reaches 1e-3 (padded by 10%), at 400 even samples and x = 0.
- */
+/** The R.E, N.H and Beckmann lobes along one circle through H, at 400 samples where any reaches 1e-3. */
 export function lobeProfile(kind: ProfileKind, le: number, r: number, f: number): LobeProfile {
+  // For [L,E], r and f, over the range where any of them reaches 1e-3, padded by 10%, with x = 0 among the
+  // samples.
   const alpha = alphaFromBlinnExponent(f * r);
   const [a, b] = domain(kind, le);
   const g = (x: number) => {

@@ -54,11 +54,9 @@ export interface NormalInfo {
 const L: vec3.Vec3 = [0, 0, 0],
   H: vec3.Vec3 = [0, 0, 0];
 
-/**
- * N = [−sin θ cos φ, cos θ, sin θ sin φ] and its angles ρ, ν for [L,E] = le (Figure 4, eq. 7's terms).
- * H is the frame's [−sin(le/2), 0, cos(le/2)], so [L,E] = 180° uses the limit, as errorSurface does.
- */
+/** N = [−sin θ cos φ, cos θ, sin θ sin φ] (Figure 4) and its angles ρ, ν (eq. 7) for [L,E] = le. */
 export function normalInfo(phiDeg: number, thetaDeg: number, leDeg: number): NormalInfo {
+  // H is the frame's [−sin(le/2), 0, cos(le/2)], so [L,E] = 180° uses the limit, as errorSurface does.
   const n = normalFromAngles([0, 0, 0], phiDeg, thetaDeg);
   lightInFrame(L, leDeg);
   halfVectorInFrame(H, leDeg);
@@ -73,11 +71,9 @@ export function errorAt(phiDeg: number, thetaDeg: number, p: SurfaceParams): num
   return pixelError(i.re, i.nh, p.r, p.f, i.nl, p.cutoff);
 }
 
-/**
- * The hover's extra numbers for every sample, customdata[j][i] = [N_x, N_y, N_z, ρ, ν] at (x[i], y[j]).
- * They depend on [L,E] only, so a change of r, f or the cut-off reuses them.
- */
+/** The hover's numbers for every sample: customdata[j][i] = [N_x, N_y, N_z, ρ, ν] at (x[i], y[j]). */
 export function hoverCustomdata(s: ErrorSurface, leDeg: number): number[][][] {
+  // They depend on [L,E] only, so a change of r, f or the cut-off reuses them.
   const rows: number[][][] = [];
   for (const theta of s.thetaDeg) {
     const row: number[][] = [];
@@ -90,11 +86,10 @@ export function hoverCustomdata(s: ErrorSurface, leDeg: number): number[][][] {
   return rows;
 }
 
-/**
- * rows[j][i] → out[i][j]. Plotly's surface trace looks its hover's customdata up as customdata[i][j]
- * for (x[i], y[j]), transposed against z (its heatmap uses [j][i] like z): checked by a browser test.
- */
+/** rows[j][i] → out[i][j], for the customdata of Plotly's surface trace. */
 export function transpose<T>(rows: readonly (readonly T[])[]): T[][] {
+  // Plotly's surface trace looks its hover's customdata up as customdata[i][j] for (x[i], y[j]), transposed
+  // against z (its heatmap uses [j][i] like z): checked by a browser test.
   const n = rows[0]?.length ?? 0;
   return Array.from({ length: n }, (_, i) => rows.map((row) => row[i] as T));
 }

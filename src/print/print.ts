@@ -12,11 +12,9 @@ import { clearSnapshots, snapshotAll } from './snapshot.ts';
 const twoFrames = () =>
   new Promise<void>((resolve) => requestAnimationFrame(() => requestAnimationFrame(() => resolve())));
 
-/**
- * Binds printing to the page: `mountRest` mounts the figures not yet mounted and resolves once every
- * figure is drawn (ui/mount.ts). Returns the Print button.
- */
+/** Binds printing to the page (every figure mounted and drawn first, by `mountRest`); returns the Print button. */
 export function bindPrint(mountRest: () => Promise<void>): HTMLButtonElement {
+  // `mountRest` mounts the figures not yet mounted and resolves once every figure is drawn (ui/mount.ts).
   const html = document.documentElement;
   let preparing: Promise<void> | null = null;
   const prepare = () => {

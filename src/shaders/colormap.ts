@@ -40,12 +40,10 @@ export function divergingColour(e: number): [number, number, number] {
 /** The range of signed errors the map spans, in pixel levels: Plotly's cmin/cmax (zmin/zmax) for it. */
 export const DIVERGING_RANGE = { min: -255, max: 255 } as const;
 
-/**
- * The map as a Plotly colour scale over DIVERGING_RANGE: stops at errors ±255·(k/n)², dense near 0 where
- * the square root is steep, so that Plotly's linear interpolation between stops stays within 3 of 255 per
- * channel of divergingColour.
- */
+/** The map as a Plotly colour scale over DIVERGING_RANGE, within 3 of 255 per channel of divergingColour. */
 export function plotlyColorscale(n = 32): [number, string][] {
+  // Stops at errors ±255·(k/n)², dense near 0 where the square root is steep, so that Plotly's linear
+  // interpolation between stops stays within 3 of 255 per channel.
   const errors = [...Array.from({ length: n }, (_, k) => -255 * ((n - k) / n) ** 2), 0];
   for (let k = 1; k <= n; k++) errors.push(255 * (k / n) ** 2);
   return errors.map((e) => {

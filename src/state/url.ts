@@ -66,15 +66,13 @@ function parseValue(name: string, p: Param, raw: string): { value: unknown; note
   }
 }
 
-/**
- * Parses a query string (`?le=90&r=10`) into a validated state and the notes for what was corrected;
- * a known parameter outside `reads` (the page's own, e.g. fig in the article) is ignored with a note.
- */
+/** Parses a query string (`?le=90&r=10`) into a validated state and notes on what was corrected. */
 export function parseParams(
   search: string,
   base: State = defaultState(),
   reads: readonly ParamName[] = Object.keys(PARAMS) as ParamName[],
 ): ParsedParams {
+  // A known parameter outside `reads` (the page's own, e.g. fig in the article) is ignored with a note.
   const state = { ...base };
   const notes: string[] = [];
   const seen = new Set<string>();

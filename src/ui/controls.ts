@@ -23,16 +23,15 @@ interface Control {
   show: (s: Readonly<State>) => void;
 }
 
-/**
- * Why setting `name` does not apply in state `s` (its table's `inactive` rule), or null when it does. It
- * applies whenever one of `readers` (the parameter lists of the figures these controls serve) follows it
- * but not its switch: such a figure reads it whatever the switch says (the distance figure's eye distance).
- */
+/** Why setting `name` does not apply in state `s` to any of `readers`, or null when it does. */
 export function inactiveReason(
   name: ParamName,
   s: Readonly<State>,
   readers: readonly (readonly ParamName[])[] = [],
 ): string | null {
+  // Its table's `inactive` rule says when; `readers` are the parameter lists of the figures the controls
+  // serve, and one that follows the setting but not its switch reads it whatever the switch says (the
+  // distance figure's eye distance).
   const p: Param = PARAMS[name];
   const rule = 'inactive' in p ? p.inactive : undefined;
   if (!rule || String(s[rule.param as ParamName]) !== rule.value) return null;
@@ -160,16 +159,15 @@ function control(name: ParamName, store: Store, readers: readonly (readonly Para
   return { row, show: (s) => void (select.value = String(s[name])) };
 }
 
-/**
- * A fieldset of controls for `names`, bound to `store`; returns it and an unsubscribe function. `readers`
- * are the parameter lists of the figures the controls serve (which settings apply: inactiveReason).
- */
+/** A fieldset of controls for `names`, bound to `store`, and its unsubscribe function. */
 export function createControls(
   names: readonly ParamName[],
   store: Store,
   legend = 'Settings',
   readers: readonly (readonly ParamName[])[] = [],
 ): { element: HTMLFieldSetElement; dispose: () => void } {
+  // `readers` are the parameter lists of the figures the controls serve (which settings apply:
+  // inactiveReason).
   const element = document.createElement('fieldset');
   element.className = 'controls';
   const lg = document.createElement('legend');

@@ -27,15 +27,14 @@ export function figureShell(
   return { figure, status, caption };
 }
 
-/**
- * A figure's "updating" mark, for redraws held back until a dragged control settles: while any holder
- * has it on (calls with true and false come in pairs), the figure has aria-busy="true" and a short
- * role="status" line over its top corner (absolutely placed, so the page does not move under the pointer).
- */
+/** A figure's "updating" mark (aria-busy and a status line) for redraws held back during a drag. */
 export function updatingMark(
   figure: HTMLElement,
   text = 'Updating when the control settles…',
 ): (on: boolean) => void {
+  // While any holder has it on (calls with true and false come in pairs), the figure has aria-busy="true"
+  // and a short role="status" line over its top corner (absolutely placed, so the page does not move under
+  // the pointer).
   const note = document.createElement('p');
   note.className = 'figure-updating';
   note.setAttribute('role', 'status');

@@ -95,12 +95,10 @@ export async function mountFigure(
   return view;
 }
 
-/**
- * Keeps a waiting figure's place in the tab order: the keyboard reaching it mounts it at once, and once
- * drawn, focus moves on to its first control (if focus is still there), so one Tab pass reaches every
- * figure's controls in reading order.
- */
+/** Keeps a waiting figure's place in the tab order: reached by the keyboard, it mounts. */
 export function holdFocus(el: HTMLElement, mountNow: () => Promise<unknown>): void {
+  // Once drawn, focus moves on to its first control (if focus is still there), so one Tab pass reaches every
+  // figure's controls in reading order.
   el.tabIndex = 0;
   el.addEventListener(
     'focus',

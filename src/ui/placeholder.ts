@@ -18,12 +18,11 @@ function reserve(el: HTMLElement, name: FigureName): void {
   }
 }
 
-/**
- * Fills `el` (a [data-figure] element) with figure `name`'s placeholder: its title and a role="status" line
- * saying what is being computed, over the figure's reserved room, with aria-busy="true". Returns the function
- * that removes it (the figure drawn, or a message in its place).
- */
+/** Fills `el` with figure `name`'s placeholder (title, status, aria-busy); returns its remover. */
 export function holdPlace(el: HTMLElement, name: FigureName): () => void {
+  // The placeholder is the figure's title and a role="status" line saying what is being computed, over the
+  // figure's reserved room, with aria-busy="true"; it is removed when the figure is drawn or a message takes
+  // its place.
   const row = figureRow(name);
   reserve(el, name);
   el.setAttribute('role', 'figure');
@@ -50,12 +49,11 @@ export function holdPlace(el: HTMLElement, name: FigureName): () => void {
 const painted = (done: Promise<void>) =>
   done.then(() => new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0))));
 
-/**
- * The busy mark of a figure's redraws: `track(done)` after each update marks `el` busy (aria-busy, the
- * `redrawing` class that dims its caption's numbers, a role="status" line) if `done` has not settled and
- * been painted within REDRAW_MARK_MS, and clears the mark once the newest tracked redraw is painted.
- */
+/** The busy mark of a figure's redraws that take longer than REDRAW_MARK_MS. */
 export function redrawMark(el: HTMLElement, name: FigureName): (done: Promise<void>) => void {
+  // `track(done)` after each update marks `el` busy (aria-busy, the `redrawing` class that dims its
+  // caption's numbers, a role="status" line) if `done` has not settled and been painted within
+  // REDRAW_MARK_MS, and clears the mark once the newest tracked redraw is painted.
   const text = `${figureRow(name).busy.replace(/^(drawing|computing)/, 're$1')}…`;
   let latest = 0,
     timer: ReturnType<typeof setTimeout> | undefined,

@@ -52,7 +52,8 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
     const settled = async (final: number) => {
       const until = performance.now() + 120_000;
       while (!(drawnR === final && fig.getAttribute('aria-busy') === null)) {
-        if (performance.now() > until) throw new Error(`Figure 5 never drew r = ${final} (last drawn ${drawnR})`);
+        if (performance.now() > until)
+          throw new Error(`Figure 5 never drew r = ${final} (last drawn ${drawnR})`);
         await new Promise((res) => setTimeout(res, 50));
       }
     };

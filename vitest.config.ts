@@ -19,12 +19,19 @@ export default defineConfig({
         test: {
           name: 'unit',
           include: ['tests/**/*.test.ts'],
-          exclude: ['tests/**/*.browser.test.ts', 'tests/**/*.soak.test.ts', '**/node_modules/**'],
+          exclude: [
+            'tests/**/*.browser.test.ts',
+            'tests/**/*.smoke.test.ts',
+            'tests/**/*.soak.test.ts',
+            '**/node_modules/**',
+          ],
           setupFiles: ['tests/support/fast-check-seed.ts'],
           // Some files build or type-check a consumer (seconds alone, far longer on a loaded machine).
           testTimeout: 60_000,
         },
       },
+      // The browser smoke test `npm test` runs; every other browser test is `npm run test:browser`'s.
+      { test: { name: 'smoke', include: ['tests/**/*.smoke.test.ts'], ...browserProject } },
       { test: { name: 'browser', include: ['tests/**/*.browser.test.ts'], ...browserProject } },
       {
         // One soak file at a time, each given minutes: they measure memory over hundreds of changes.

@@ -1,22 +1,16 @@
 /**
- * The article as a reader uses it: it loads without console errors, every figure becomes ready, the
- * controls and the scrubbable numbers move the figures, the URL holds the state, a phone has no
+ * The article as a reader uses it (that it loads without console errors and every figure becomes ready is
+ * the smoke test's, tests/smoke/pages.smoke.test.ts): the controls and the scrubbable numbers move the figures, the URL holds the state, a phone has no
  * horizontal scrolling, and a browser without WebGL still shows the text with notes in the figures' place.
  */
 import type { Page } from 'playwright-core';
 import { describe, expect, inject } from 'vitest';
 import { it } from '../support/page.ts';
+import { scrollArticle } from '../support/scroll-article.ts';
 
 /** Opens the article and scrolls through it until every figure placeholder is ready. */
-async function openArticle(page: Page, query = ''): Promise<void> {
-  await page.goto(new URL(`index.html${query}`, inject('baseUrl')).href);
-  const count = await page.locator('[data-figure]').count();
-  for (let k = 0; k < count; k++) {
-    const fig = page.locator('[data-figure]').nth(k);
-    await fig.scrollIntoViewIfNeeded();
-    await fig.locator('xpath=self::*[@data-ready="true"]').waitFor({ timeout: 60_000 });
-  }
-}
+const openArticle = (page: Page, query = '') =>
+  scrollArticle(page, new URL(`index.html${query}`, inject('baseUrl')).href);
 
 /** The figure element's pixels, for "did it change" comparisons. */
 async function pixels(page: Page, figure: string): Promise<Buffer> {
@@ -32,31 +26,6 @@ async function settle(page: Page): Promise<void> {
 }
 
 describe('the article', () => {
-  it('loads with no console errors and every figure becomes ready, without the text jumping', async ({
-    page,
-  }) => {
-    await page.addInitScript(() => {
-      const w = window as unknown as { shift: number };
-      w.shift = 0;
-      new PerformanceObserver((list) => {
-        for (const e of list.getEntries() as unknown as { value: number; hadRecentInput: boolean }[])
-          if (!e.hadRecentInput) w.shift += e.value;
-      }).observe({ type: 'layout-shift', buffered: true });
-    });
-    await openArticle(page);
-    // Cumulative layout shift over the load and the scroll-through: placeholders keep the figures' room.
-    expect(await page.evaluate(() => (window as unknown as { shift: number }).shift)).toBeLessThan(0.25);
-    expect(await page.locator('[data-figure]').count()).toBeGreaterThanOrEqual(9);
-    expect(await page.locator('[data-figure]:not([data-ready="true"])').count()).toBe(0);
-    expect(await page.locator('.figure-message').allTextContents()).toEqual([]);
-    expect(await page.locator('.katex').count()).toBeGreaterThan(20);
-    expect(await page.content()).not.toMatch(/\\\(|\\\[/); // no raw TeX left
-    // Every live number in the prose is filled (the slow ones after a short delay) with a number.
-    await expect
-      .poll(() => page.locator('output[data-live]').allTextContents(), { timeout: 10_000 })
-      .toSatisfy((texts: string[]) => texts.length > 20 && texts.every((t) => /^−?\d+(\.\d+)?°?$/.test(t)));
-  });
-
   it('a control change moves the figures, the live numbers and the URL', async ({ page }) => {
     await openArticle(page);
     const before = await pixels(page, 'surface');

@@ -48,11 +48,7 @@ function post(msg: ReadyMessage | ErrorMessage): void {
   if (parent !== window) parent.postMessage(msg, '*');
 }
 
-/**
- * Tells the framing page how the figure's request went: a `renh:error` when the URL named an unknown
- * figure, a value had to be corrected or the figure shows an error in its place (`failure`), then
- * `renh:ready` with the parameters in force and the notes.
- */
+/** Tells the framing page how the figure's request went: `renh:error` if it was not met, then `renh:ready`. */
 export function announce(
   state: Readonly<State>,
   notes: readonly string[],
@@ -60,6 +56,8 @@ export function announce(
   failure: string | null,
   autoSize = false,
 ): void {
+  // `renh:error` when the URL named an unknown figure, a value had to be corrected or the figure shows an
+  // error in its place (`failure`); then `renh:ready` with the parameters in force and the notes.
   const asked = requestedFigure(search);
   const unknown = asked !== null && !isFigureName(asked);
   const problems = [...(failure ? [failure] : []), ...notes];

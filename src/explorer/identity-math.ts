@@ -76,11 +76,9 @@ export function fromView(p: ReadonlyVec3, view: View): Vec3 {
   return [Math.cos(a) * p[0] - Math.sin(a) * z1, y, Math.sin(a) * p[0] + Math.cos(a) * z1];
 }
 
-/**
- * The unit vector (in view space) under the screen point (x, y) of the unit disk: on the front hemisphere
- * (towards the reader) or the back one; a point outside the disk goes to its rim.
- */
+/** The unit vector (view space) under the point (x, y) of the unit disk, on its front or back hemisphere. */
 export function pointOnSphere(x: number, y: number, front: boolean): Vec3 {
+  // Front is towards the reader; a point outside the disk goes to its rim.
   const r2 = x * x + y * y;
   if (!(r2 < 1)) {
     const r = Math.sqrt(r2);
@@ -110,12 +108,10 @@ export const KEY_STEP = 5;
 /** Degrees per arrow-key press with Shift held. */
 export const FINE_STEP = 1;
 
-/**
- * An arrow key's rotation of a vector as seen on screen: Left/Right about the screen's vertical axis,
- * Up/Down about its horizontal axis, so that the tip moves the way the arrow points (on the front side).
- * Returns null for other keys.
- */
+/** An arrow key's rotation of a vector as seen on screen (the tip moves the way the arrow points), or null. */
 export function arrowRotation(key: string, view: View, fine: boolean): { axis: Vec3; deg: number } | null {
+  // Left/Right turn about the screen's vertical axis, Up/Down about its horizontal axis, so that the tip
+  // moves the way the arrow points on the front side; other keys give null.
   const step = fine ? FINE_STEP : KEY_STEP;
   const up = fromView([0, 1, 0], view),
     right = fromView([1, 0, 0], view);

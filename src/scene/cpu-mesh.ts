@@ -20,13 +20,12 @@ export interface NormalImage {
   normals: Float32Array;
 }
 
-/**
- * Rasterises `mesh` transformed by the column-major 4 × 4 `matrix` (model to view, the view volume
- * x, y ∈ [−1, 1]) into a size × size normal image, keeping the nearest surface (largest view z) and, as
- * three.js's default FrontSide does, only triangles wound counter-clockwise as seen. Normals go through the
- * matrix's rotation part (the meshes here are only rotated) and are normalised.
- */
+/** Rasterises `mesh`, transformed by `matrix`, into a size × size image of its nearest front-facing normals. */
 export function rasteriseNormals(mesh: MeshArrays, matrix: ArrayLike<number>, size: number): NormalImage {
+  // `matrix` is column-major 4 × 4, model to view, the view volume x, y ∈ [−1, 1]. The nearest surface has
+  // the largest view z; as three.js's default FrontSide does, only triangles wound counter-clockwise as seen
+  // are kept. Normals go through the matrix's rotation part (the meshes here are only rotated) and are
+  // normalised.
   const normals = new Float32Array(3 * size * size).fill(NaN);
   const depth = new Float32Array(size * size).fill(-Infinity);
   const m = (k: number) => matrix[k] as number;

@@ -28,10 +28,7 @@ export function specularColour(
   return [v, v, v];
 }
 
-/**
- * The exact sphere of `size` × `size` pixels into `out` (RGBA, rows from the top, opaque): each pixel
- * centre's sphereHit, its specularColour rounded as a GPU rounds to bytes, black off the sphere.
- */
+/** The exact sphere of `size` × `size` pixels into `out` (RGBA, rows from the top, opaque). */
 export function drawSphere(
   out: Uint8ClampedArray,
   size: number,
@@ -39,6 +36,8 @@ export function drawSphere(
   model: CpuModel,
   eyeDist = 0,
 ): void {
+  // Each pixel centre's sphereHit, its specularColour rounded as a GPU rounds to bytes, black off the
+  // sphere.
   for (let j = 0; j < size; j++) {
     const y = 1 - (2 * (j + 0.5)) / size;
     for (let i = 0; i < size; i++) {

@@ -46,11 +46,10 @@ export function project(p: ReadonlyVec3, v: ViewBasis = VIEW): [number, number, 
   return [vec3.dot(p, v.right), vec3.dot(p, v.up), vec3.dot(p, v.toward)];
 }
 
-/**
- * The normal under a screen point: the nearest point of the hemisphere N_z ≥ 0 seen there (the front of the
- * sphere, else its back), or, off the hemisphere, the nearest normal on its rim (N_z = 0).
- */
+/** The normal under a screen point: the hemisphere N_z ≥ 0 seen there, else the nearest normal on its rim. */
 export function normalAt(x: number, y: number, v: ViewBasis = VIEW): Vec3 {
+  // The front of the sphere first, else its back; off the hemisphere, the nearest normal on its rim (N_z =
+  // 0).
   const len = Math.hypot(x, y);
   const sx = len > 1 ? x / len : x,
     sy = len > 1 ? y / len : y;
@@ -141,11 +140,10 @@ export function figure4Scene(leDeg: number, phiDeg: number, thetaDeg: number): F
   };
 }
 
-/**
- * The hemisphere's outline on screen: the sphere's silhouette where it bounds the hemisphere (N_z ≥ 0),
- * closed by the nearer half of the rim's ellipse (for the SVG drawing's fill).
- */
+/** The hemisphere's outline on screen (for the SVG drawing's fill). */
 export function hemisphereOutline(v: ViewBasis = VIEW, steps = 90): [number, number][] {
+  // The sphere's silhouette where it bounds the hemisphere (N_z ≥ 0), closed by the nearer half of the rim's
+  // ellipse.
   const out: [number, number][] = [];
   // The silhouette is the unit circle of the screen; its point at angle t is cos t·right + sin t·up.
   for (let k = 0; k <= steps; k++) {

@@ -166,13 +166,10 @@ describe('fig=surface', () => {
         [0.3, 0.45],
       ] as const) {
         await page.mouse.move(box.x + box.width * fx, box.y + box.height * fy, { steps: 4 });
-        await page.waitForTimeout(600);
-        label =
-          (await page
-            .locator('.hovertext')
-            .first()
-            .textContent({ timeout: 1000 })
-            .catch(() => '')) ?? '';
+        // Plotly's 3-D hover picks on a later frame, which a loaded software-GL machine may take seconds to draw.
+        const hover = page.locator('.hovertext', { hasText: 'N = [' }).first();
+        await hover.waitFor({ timeout: 8000 }).catch(() => undefined);
+        label = (await hover.textContent({ timeout: 1000 }).catch(() => '')) ?? '';
         if (label.includes('N = [')) break;
       }
       // The readout is written by the hover channel's listener, so it proves setHover was called.

@@ -83,8 +83,9 @@ export const LIVE: Readonly<Record<string, Live>> = {
         ? 'undefined (L = −E)'
         : fixed(cosRhoEq8(lightInFrame([0, 0, 0], s.le), EYE, peakNormal(s)), 6),
   },
-  'best-f': { reads: ['le', 'r'], text: (s) => fixed(best(s).f) },
-  'best-f-error': { reads: ['le', 'r'], text: (s) => fixed(best(s).error) },
+  // bestFactor's 'max' search takes up to 20 ms (r near 0.5): too long for a frame of a drag.
+  'best-f': { reads: ['le', 'r'], text: (s) => fixed(best(s).f), slow: true },
+  'best-f-error': { reads: ['le', 'r'], text: (s) => fixed(best(s).error), slow: true },
   'best-f-rms': { reads: ['le', 'r'], text: (s) => fixed(bestFactor(s.le, s.r, 'rms').f), slow: true },
   'best-f-limit': { reads: ['le'], text: (s) => fixed(bestFactorLimit(s.le).f) },
   'f4-error': { reads: ['le', 'r'], text: (s) => fixed(Math.abs(maxPixelError(s.le, s.r, 4).value)) },

@@ -59,3 +59,8 @@ export function bestFactorAt(le: number, r: number): BestFactorPoint {
   const b = bestFactor(le, r);
   return { f: b.f, fHigh: b.fHigh, error: b.error, errorF4: Math.abs(maxPixelError(le, r, 4).value) };
 }
+
+/** bestFactorAt for the page's [L,E] and r, as one argument (the worker's job of the figure's marker). */
+export function bestFactorPoint(a: { le: number; r: number }): BestFactorPoint {
+  return bestFactorAt(a.le, a.r);
+}

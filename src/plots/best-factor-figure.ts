@@ -2,20 +2,15 @@
  * fig=bestf ("The best factor"; section "Beyond the paper"): f* against [L,E] for r = 10, 40 and
  * 200 beside the paper's f = 4 and the large-r limit 4cos([L,E]/2), and below it the largest |Y| that f*
  * leaves against the one f = 4 leaves. The curves (≈ 0.5 s of bestFactor calls) are computed once per page
- * in a worker; only the marker of the page's [L,E] and r follows the state.
+ * in a worker; only the marker of the page's [L,E] and r follows the state, computed in a worker too (a
+ * 'max' bestFactor search takes up to 20 ms), the one in flight cancelled when the state moves on.
  */
 import type { Trace } from 'plotly.js/lib/core';
 import type { FigureView, MountFigure } from '../figures/contract.ts';
 import { factorRange } from '../math/index.ts';
 import type { State } from '../state/params.ts';
-import {
-  bestFactorAt,
-  BEST_F_RS,
-  limitCurve,
-  type BestFactorCurve,
-  type BestFactorPoint,
-} from './best-factor-data.ts';
-import { createCompute } from './beyond-compute.ts';
+import { BEST_F_RS, limitCurve, type BestFactorCurve, type BestFactorPoint } from './best-factor-data.ts';
+import { Cancelled, createCompute, type Compute } from './beyond-compute.ts';
 import { axis, COLORS, twoPanelLayout } from './plot-layout.ts';
 import { plotShell, runPlotFigure } from './plot-shell.ts';
 import { plotColors, type PlotColors } from './plotly.ts';
@@ -163,8 +158,27 @@ function statusText(s: Readonly<State>, p: BestFactorPoint): string {
   );
 }
 
+/**
+ * The marker's numbers for the store's newest [L,E] and r, from the worker; asks again when a newer state
+ * cancelled the search, unless the figure is `gone` (disposed: the Cancelled goes to the runner, which ignores it).
+ */
+async function markerPoint(
+  point: Compute,
+  state: () => Readonly<State>,
+  gone: () => boolean,
+): Promise<{ s: Readonly<State>; p: BestFactorPoint }> {
+  for (;;) {
+    const s = state();
+    try {
+      return { s, p: await point.run('bestFactorPoint', { le: s.le, r: s.r }) };
+    } catch (err) {
+      if (!(err instanceof Cancelled) || gone()) throw err;
+    }
+  }
+}
+
 /** fig=bestf: the best factor against [L,E] and the errors it leaves, with the page's state marked. */
-export const mountBestF: MountFigure = (root, store): Promise<FigureView> => {
+export const mountBestF: MountFigure = async (root, store): Promise<FigureView> => {
   const shell = plotShell(root, 'bestf-figure two-panel-figure');
   shell.caption.textContent =
     'Top: the factor f* that minimises the largest |Y| over all normals (bestFactor) for r = 10, 40 and 200, ' +
@@ -172,13 +186,18 @@ export const mountBestF: MountFigure = (root, store): Promise<FigureView> => {
     'and with f = 4 (dashed), and the limit’s. Diamonds: the page’s [L,E] and r. At [L,E] = 180° every f ' +
     'ties (Y = 255 at the grazing normal).';
   shell.status.textContent = 'Computing the curves…';
-  return runPlotFigure(
+  const point = createCompute();
+  let gone = false;
+  const view = await runPlotFigure(
     shell,
     async () => {
       const all = await loadCurves();
-      const s = store.get(),
-        colors = plotColors(shell.figure);
-      const p = bestFactorAt(s.le, s.r);
+      const { s, p } = await markerPoint(
+        point,
+        () => store.get(),
+        () => gone,
+      );
+      const colors = plotColors(shell.figure);
       const traces = [
         ...all.flatMap((c, k) => curveTraces(c, COLORS[k] as string, SYMBOLS[k] as string)),
         ...referenceTraces(s, p, colors),
@@ -194,4 +213,17 @@ export const mountBestF: MountFigure = (root, store): Promise<FigureView> => {
     },
     true,
   );
+  return {
+    ...view,
+    update(s, changed) {
+      // The marker's search in flight is for an older state: stop it (markerPoint asks again).
+      point.cancel();
+      view.update(s, changed);
+    },
+    dispose() {
+      gone = true;
+      point.dispose();
+      view.dispose();
+    },
+  };
 };

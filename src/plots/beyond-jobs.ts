@@ -4,12 +4,13 @@
  * plain data (structured-cloneable).
  */
 import { liveText } from '../article/live-numbers.ts';
-import { bestFactorCurves } from './best-factor-data.ts';
+import { bestFactorCurves, bestFactorPoint } from './best-factor-data.ts';
 import { distanceSweep, finiteSurface } from './distance-data.ts';
 
 /** Every job: its name and the function computing it. */
 const JOBS = {
   bestFactorCurves,
+  bestFactorPoint,
   distanceSweep,
   finiteSurface,
   liveText,

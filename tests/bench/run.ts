@@ -2,7 +2,8 @@
  * `npm run bench`: timings of the math module, printed side by side with a C -O3 baseline compiled and
  * run in the same run (tests/bench/surface.c), the slow math at its worst settings beside its goals
  * (math.ts; `--before` adds the former implementation), the npm package's sizes (package.ts), then the browser
- * benchmarks (grid.ts, surface-latency.ts, site.ts, embeds.ts, floors.ts, skim.ts; `npm run bench -- --node-only` skips them). Not a test
+ * benchmarks (grid.ts, surface-latency.ts, site.ts, embeds.ts, floors.ts, skim.ts; `npm run bench -- --node-only` skips them).
+ * `npm run bench -- math [--before]` prints the slow math alone (math.ts). Not a test
  * (vitest never runs it): it prints figures and PASS/FAIL lines, then exits 1 if any line FAILed so that a
  * human notices. Budget lines compare medians; the C comparison compares best against best.
  */
@@ -46,6 +47,14 @@ function verdict(pass: boolean | undefined, text: string): void {
   if (pass === false) failed = true;
   lines.push(`${tag}  ${text}`);
   console.log(`${tag}  ${text}`);
+}
+
+if (process.argv.slice(2).includes('math')) {
+  console.log(
+    `Node ${process.version}, ${process.platform}/${process.arch}\n\nthe slow math (tests/bench/math.ts):`,
+  );
+  verdict(benchMath(process.argv.includes('--before')), 'the slow math within its goals');
+  process.exit(failed ? 1 : 0);
 }
 
 const ms = (v: number) => `${v.toFixed(3)} ms`;

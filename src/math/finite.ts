@@ -168,25 +168,46 @@ function gridStepDeg(s: Scene): number {
   return Math.min(2, (0.25 * width) / DEG);
 }
 
+/** The sines and cosines of the 5 × 5 pattern's φ and θ (refine), five of each, reused from step to step. */
+const PATTERN = {
+  cp: new Float64Array(5),
+  sp: new Float64Array(5),
+  ct: new Float64Array(5),
+  st: new Float64Array(5),
+};
+
 /**
  * A local maximum of sign·Y near (φ, θ), θ kept in [0°, 90°] and φ in [0°, 180°]: a 5 × 5 pattern of
  * spacing h about the best point so far, recentred on its best sample, with h halved whenever that best
  * is the centre or an inner sample (so the window keeps up with a ridge in any direction) down to 1e-9°.
+ * Each sample is yAt's, from the sines and cosines of its row and column computed once per step.
  */
 function refine(s: Scene, sign: number, phi0: number, theta0: number, h0: number): MaxError {
+  const { cp, sp, ct, st } = PATTERN;
   let phi = phi0,
     theta = theta0,
     best = sign * yAt(s, phi, theta);
   for (let h = h0, guard = 0; h > 1e-9 && guard < 10_000; guard++) {
+    for (let d = 0; d < 5; d++) {
+      const p = phi + (d - 2) * h,
+        t = theta + (d - 2) * h;
+      cp[d] = cosDeg(p);
+      sp[d] = sinDeg(p);
+      ct[d] = cosDeg(t);
+      st[d] = sinDeg(t);
+    }
     let bi = 0,
       bj = 0;
     for (let dj = -2; dj <= 2; dj++) {
+      const t = theta + dj * h,
+        sinT = st[dj + 2] as number;
+      if (t < 0 || t > 90) continue;
       for (let di = -2; di <= 2; di++) {
-        if (di === 0 && dj === 0) continue;
-        const p = phi + di * h,
-          t = theta + dj * h;
-        if (p < 0 || p > 180 || t < 0 || t > 90) continue;
-        const v = sign * yAt(s, p, t);
+        const p = phi + di * h;
+        if ((di === 0 && dj === 0) || p < 0 || p > 180) continue;
+        const v =
+          sign *
+          sceneY(s, 0 - sinT * (cp[di + 2] as number), ct[dj + 2] as number, sinT * (sp[di + 2] as number));
         if (v > best) {
           best = v;
           bi = di;
@@ -266,13 +287,17 @@ function blockBound(s: Scene, nx: number, ny: number, nz: number, delta: number)
     lz = s.ldz;
   if (!s.eyeInf) {
     const k = 1 / Math.sqrt(nx * nx + ny * ny + (s.eyeDist - nz) ** 2);
-    [ex, ey, ez] = [-nx * k, -ny * k, (s.eyeDist - nz) * k];
+    ex = -nx * k;
+    ey = -ny * k;
+    ez = (s.eyeDist - nz) * k;
   }
   if (!s.lightInf) {
     const px = s.lightDist * s.ldx - nx,
       pz = s.lightDist * s.ldz - nz;
     const k = 1 / Math.sqrt(px * px + ny * ny + pz * pz);
-    [lx, ly, lz] = [px * k, -ny * k, pz * k];
+    lx = px * k;
+    ly = -ny * k;
+    lz = pz * k;
   }
   const en = nx * ex + ny * ey + nz * ez,
     nl = nx * lx + ny * ly + nz * lz;
@@ -284,56 +309,130 @@ function blockBound(s: Scene, nx: number, ny: number, nz: number, delta: number)
   return 255 * Math.max(clampedPow(Math.min(1, re), s.r), clampedPow(Math.min(1, nh), s.n));
 }
 
-/** blockBound of every block, by block index (k = bj·bP + bi). */
-function blockBounds(s: Scene, g: ScanGrid): Float64Array {
-  const { nP, nT, hP, hT, bP, bT } = g;
-  const bound = new Float64Array(bP * bT);
-  // Each sample of a block lies within (BLOCK − 1)/2 steps of its centre in φ and in θ, so within delta
-  // radians of the centre's normal (ds² = dθ² + sin²θ dφ² ≤ dθ² + dφ²); a short last block, within as much.
-  const delta = (Math.hypot(hP, hT) * (BLOCK - 1) * DEG) / 2;
-  for (let bj = 0; bj < bT; bj++) {
-    const t = Math.min(nT - 1, bj * BLOCK + (BLOCK - 1) / 2) * hT * DEG,
-      st = Math.sin(t);
-    for (let bi = 0; bi < bP; bi++) {
-      const p = Math.min(nP - 1, bi * BLOCK + (BLOCK - 1) / 2) * hP * DEG;
-      bound[bj * bP + bi] = blockBound(s, -st * Math.cos(p), Math.cos(t), st * Math.sin(p), delta);
+/** The normal at the centre of a square of samples and the radius about it (squareCentre), as plain numbers. */
+const CENTRE = new Float64Array(4);
+
+/**
+ * The centre's normal [nx, ny, nz] and delta of the size × size samples from (i, j) (clipped to the grid), in
+ * CENTRE (overwritten by the next call): each sample lies within (size − 1)/2 steps of the centre in φ and in θ,
+ * so within delta radians of its normal (ds² = dθ² + sin²θ dφ² ≤ dθ² + dφ²); a square cut short by the
+ * grid's edge, within as much of its clipped centre.
+ */
+function squareCentre(g: ScanGrid, i: number, j: number, size: number): Float64Array {
+  const t = Math.min(g.nT - 1, j + (size - 1) / 2) * g.hT * DEG,
+    p = Math.min(g.nP - 1, i + (size - 1) / 2) * g.hP * DEG,
+    st = Math.sin(t);
+  CENTRE[0] = -st * Math.cos(p);
+  CENTRE[1] = Math.cos(t);
+  CENTRE[2] = st * Math.sin(p);
+  CENTRE[3] = (Math.sqrt(g.hP * g.hP + g.hT * g.hT) * (size - 1) * DEG) / 2;
+  return CENTRE;
+}
+
+/** blockBound of the size × size samples from grid sample (i, j). */
+function squareBound(s: Scene, g: ScanGrid, i: number, j: number, size: number): number {
+  const c = squareCentre(g, i, j, size);
+  return blockBound(s, c[0] as number, c[1] as number, c[2] as number, c[3] as number);
+}
+
+/**
+ * blockBound of every block, by block index (k = bj·bP + bi), and `seed`, the largest |Y| at the blocks'
+ * centres (a |Y| attained, so at most the largest: blocks bounded below half of it need no samples).
+ */
+function blockBounds(s: Scene, g: ScanGrid): { bound: Float64Array; seed: number } {
+  const bound = new Float64Array(g.bP * g.bT);
+  let seed = 0;
+  for (let bj = 0; bj < g.bT; bj++) {
+    for (let bi = 0; bi < g.bP; bi++) {
+      const c = squareCentre(g, bi * BLOCK, bj * BLOCK, BLOCK);
+      const nx = c[0] as number,
+        ny = c[1] as number,
+        nz = c[2] as number;
+      const b = blockBound(s, nx, ny, nz, c[3] as number);
+      bound[bj * g.bP + bi] = b;
+      if (b > seed) seed = Math.max(seed, Math.abs(sceneY(s, nx, ny, nz)));
     }
   }
-  return bound;
+  return { bound, seed };
 }
 
 /** |Y| below this is taken as 0: a block whose bound is smaller is not sampled. */
 const NEGLIGIBLE = 1e-12;
 
+/** How many samples sampleSquare has taken since the count was last reset. */
+const SAMPLED = { count: 0 };
+
+/** Samples per side of the smallest square bounded before it is sampled: a block's quarters are bounded, then theirs. */
+const LEAF = 2;
+
 /**
  * Samples Y on the grid's blocks in falling order of blockBound, skipping the blocks whose bound is below
  * half the largest |Y| sampled so far (or NEGLIGIBLE), and all of them once a sample reaches 255, the
- * largest |Y| there is: a grid a quarter of the lobe's width apart samples each peak within a few per cent
- * of its value, so no skipped sample could start the winning refinement.
+ * largest |Y| there is; within a block, a quarter (down to LEAF × LEAF samples) whose own, tighter bound
+ * is below that is skipped too (its samples left at 0, as in a skipped block). A grid a quarter of the lobe's
+ * width apart samples each peak within a few per cent of its value, so no skipped sample could start the
+ * winning refinement.
  */
 function sampleBlocks(s: Scene, g: ScanGrid): void {
-  const { nP, nT, cosP, sinP, cosT, sinT, bP } = g;
-  const bound = blockBounds(s, g);
+  const { bound, seed } = blockBounds(s, g);
   const order: number[] = [];
-  for (let k = 0; k < bound.length; k++) if ((bound[k] as number) >= NEGLIGIBLE) order.push(k);
+  const least = Math.max(NEGLIGIBLE, seed / 2);
+  for (let k = 0; k < bound.length; k++) if ((bound[k] as number) >= least) order.push(k);
   order.sort((a, b) => (bound[b] as number) - (bound[a] as number));
   let largest = 0;
+  const block = new Float64Array(BLOCK * BLOCK);
   for (const k of order) {
-    if ((bound[k] as number) < largest / 2 || largest >= 255) break;
-    const i0 = (k % bP) * BLOCK,
-      j0 = Math.floor(k / bP) * BLOCK;
-    const block = new Float64Array(BLOCK * BLOCK);
-    for (let j = j0; j < Math.min(nT, j0 + BLOCK); j++) {
-      const st = sinT[j] as number,
-        ct = cosT[j] as number;
-      for (let i = i0; i < Math.min(nP, i0 + BLOCK); i++) {
-        const y = sceneY(s, 0 - st * (cosP[i] as number), ct, st * (sinP[i] as number));
-        block[(j - j0) * BLOCK + (i - i0)] = y;
-        largest = Math.max(largest, Math.abs(y));
+    if ((bound[k] as number) < Math.max(largest, seed) / 2 || largest >= 255) break;
+    const i0 = (k % g.bP) * BLOCK,
+      j0 = Math.floor(k / g.bP) * BLOCK;
+    block.fill(0);
+    SAMPLED.count = 0;
+    largest = sampleSquare(s, g, block, i0, j0, BLOCK, largest, seed);
+    // A block whose every quarter was skipped is all 0, as a block not sampled: it is not kept.
+    if (SAMPLED.count > 0) g.blocks.set(k, block.slice());
+  }
+}
+
+/**
+ * Samples the size × size square from grid sample (i, j) into its block (clipped to the grid), or, above
+ * LEAF, each of its quarters whose squareBound reaches half of `largest` and of `seed` (blockBounds), and
+ * NEGLIGIBLE; returns the largest |Y| sampled so far.
+ */
+function sampleSquare(
+  s: Scene,
+  g: ScanGrid,
+  block: Float64Array,
+  i: number,
+  j: number,
+  size: number,
+  largest: number,
+  seed: number,
+): number {
+  if (size > LEAF) {
+    const half = size / 2;
+    for (let q = 0; q < 4; q++) {
+      const qi = i + (q & 1) * half,
+        qj = j + (q >> 1) * half;
+      if (qi >= g.nP || qj >= g.nT) continue;
+      const b = squareBound(s, g, qi, qj, half);
+      if (b >= NEGLIGIBLE && b >= Math.max(largest, seed) / 2) {
+        largest = sampleSquare(s, g, block, qi, qj, half, largest, seed);
       }
     }
-    g.blocks.set(k, block);
+    return largest;
   }
+  const { cosP, sinP, cosT, sinT } = g;
+  SAMPLED.count++;
+  for (let jj = j; jj < Math.min(g.nT, j + size); jj++) {
+    const st = sinT[jj] as number,
+      ct = cosT[jj] as number;
+    for (let ii = i; ii < Math.min(g.nP, i + size); ii++) {
+      const y = sceneY(s, 0 - st * (cosP[ii] as number), ct, st * (sinP[ii] as number));
+      block[(jj % BLOCK) * BLOCK + (ii % BLOCK)] = y;
+      largest = Math.max(largest, Math.abs(y));
+    }
+  }
+  return largest;
 }
 
 /**
@@ -361,9 +460,12 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   return best;
 }
 
-/** The (i, j) of the STARTS largest sampled values of sign·Y that are ≥ their 8 neighbours (and > 0). */
+/**
+ * The (i, j) of the STARTS largest sampled values of sign·Y that are ≥ their 8 neighbours (and > 0), ties
+ * in the order found; a sample no larger than the STARTS-th so far is not tested for being a local maximum.
+ */
 function localExtremes(g: ScanGrid, sign: number): [number, number][] {
-  const found: { i: number; j: number; v: number }[] = [];
+  const top: { i: number; j: number; v: number }[] = [];
   const keys = [...g.blocks.keys()].sort((a, b) => a - b);
   for (const k of keys) {
     const block = g.blocks.get(k) as Float64Array;
@@ -372,27 +474,40 @@ function localExtremes(g: ScanGrid, sign: number): [number, number][] {
     for (let j = j0; j < Math.min(g.nT, j0 + BLOCK); j++) {
       for (let i = i0; i < Math.min(g.nP, i0 + BLOCK); i++) {
         const v = sign * (block[(j - j0) * BLOCK + (i - i0)] as number);
-        if (!(v > 0) || !isLocalMax(g, i, j, sign, v)) continue;
-        found.push({ i, j, v });
-        if (found.length > 4 * STARTS) {
-          found.sort((a, b) => b.v - a.v);
-          found.length = STARTS;
-        }
+        if (!(v > 0) || (top.length === STARTS && v <= (top[STARTS - 1] as { v: number }).v)) continue;
+        if (!isLocalMax(g, block, i, j, sign, v)) continue;
+        let at = top.length;
+        while (at > 0 && (top[at - 1] as { v: number }).v < v) at--;
+        top.splice(at, 0, { i, j, v });
+        if (top.length > STARTS) top.pop();
       }
     }
   }
-  found.sort((a, b) => b.v - a.v);
-  return found.slice(0, STARTS).map((e) => [e.i, e.j]);
+  return top.map((e) => [e.i, e.j]);
 }
 
-/** Whether sign·Y at grid sample (i, j) is at least each of its (up to 8) neighbours'. */
-function isLocalMax(g: ScanGrid, i: number, j: number, sign: number, v: number): boolean {
+/**
+ * Whether sign·Y at grid sample (i, j) of `block` is at least each of its (up to 8) neighbours', read from
+ * the block itself where they lie in it.
+ */
+function isLocalMax(
+  g: ScanGrid,
+  block: Float64Array,
+  i: number,
+  j: number,
+  sign: number,
+  v: number,
+): boolean {
+  const bi = i % BLOCK,
+    bj = j % BLOCK;
   for (let dj = -1; dj <= 1; dj++) {
     for (let di = -1; di <= 1; di++) {
       const ii = i + di,
         jj = j + dj;
       if ((di === 0 && dj === 0) || ii < 0 || jj < 0 || ii >= g.nP || jj >= g.nT) continue;
-      if (sign * gridAt(g, ii, jj) > v) return false;
+      const inside = bi + di >= 0 && bi + di < BLOCK && bj + dj >= 0 && bj + dj < BLOCK;
+      const y = inside ? (block[(bj + dj) * BLOCK + bi + di] as number) : gridAt(g, ii, jj);
+      if (sign * y > v) return false;
     }
   }
   return true;

@@ -54,6 +54,27 @@ describe('maxPixelErrorFinite against the full-grid search it replaced', () => {
     }
   }, 180_000);
 
+  it('finds the same extreme at r = 1000 (the worst settings of the bench: the widest grids and the tightest lobes)', () => {
+    let k = 0;
+    for (const leDeg of [0, 90, 150, 170, 179]) {
+      for (const f of [4, 16]) {
+        for (const sc of [...SCENES, { eyeDist: 1.5, lightDist: 1.5 }, { eyeDist: 50 }]) {
+          const o: FiniteOptions = { leDeg, r: 1000, f, ...sc, cutoff: k++ % 3 === 2 };
+          const a = maxPixelErrorFinite(o),
+            b = finiteRef(o);
+          const where = JSON.stringify(o);
+          expect(Math.abs(a.value - b.value), where).toBeLessThanOrEqual(
+            1e-7 * Math.max(1, Math.abs(b.value)),
+          );
+          if (Math.abs(b.value) < 255 - 1e-9 && Math.abs(b.value) > 1e-6) {
+            expect(Math.abs(a.phiDeg - b.phiDeg), where).toBeLessThan(1e-3);
+            expect(Math.abs(a.thetaDeg - b.thetaDeg), where).toBeLessThan(1e-3);
+          }
+        }
+      }
+    }
+  }, 600_000);
+
   it('gives the same sweep over distance at r = 200, f = 16 (the narrow lobes the block bound prunes most)', () => {
     for (const vary of ['eye', 'light'] as const) {
       const o = { leDeg: 90, r: 200, f: 16, vary, count: 6 };

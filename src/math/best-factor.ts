@@ -7,7 +7,7 @@
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
 import { maxPixelError, meridianAndPlane, nuFromS, type MaxError } from './maxima.ts';
-import { argmaxAngle, bisectWhere, closeBracket, minimiseBySlope } from './minimise.ts';
+import { argmaxAngle, closeBracket, minimiseBySlope } from './minimise.ts';
 import { rmsNodes, rmsOnNodes, rmsSlopes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
@@ -69,17 +69,21 @@ function crossing(leDeg: number, r: number, lo: number, hi: number): number {
 
 /**
  * The largest f in [lo, hi] whose |maxPixelError| is within 1e-7 (relative) of `level`: steps from lo
- * growing fourfold until one leaves that level, then bisection to 1e-12·hi; the tolerance absorbs
- * maxPixelError's own rounding on the plateau (about 1e-9 relative).
+ * growing fourfold until one leaves that level, then regula falsi (closeBracket) on |maxPixelError| − that
+ * level, which is continuous and rises past the plateau, to 1e-12·hi; the tolerance absorbs maxPixelError's
+ * own rounding on the plateau (about 1e-9 relative).
  */
 function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: number): number {
   const cap = level * (1 + 1e-7) + 1e-12;
-  const above = (f: number) => maxAbs(leDeg, r, f) > cap;
-  let a = lo;
+  const excess = (f: number) => maxAbs(leDeg, r, f) - cap;
+  // At lo the error is `level` itself (bestForMax passes its own minimiser).
+  let a = lo,
+    ea = level - cap;
   for (let step = 1e-9 * hi; a < hi; step *= 4) {
-    const b = Math.min(hi, a + step);
-    if (above(b)) return bisectWhere(above, a, b, 1e-12 * hi)[0];
-    a = b;
+    const b = Math.min(hi, a + step),
+      eb = excess(b);
+    if (eb > 0) return ea < 0 ? closeBracket(excess, a, b, ea, eb, 1e-12 * hi)[0] : a;
+    [a, ea] = [b, eb];
   }
   return hi;
 }

@@ -6,10 +6,11 @@
 const GOLDEN = (Math.sqrt(5) - 1) / 2;
 
 /**
- * The x in [lo, hi] minimising g: a scan of `scan` + 1 even points, then golden-section refinement between
- * the best point's neighbours to |Δx| ≤ tol. g should be unimodal within the scan spacing. The best point
- * seen wins, the bracket's ends included: at a kink (where R·E reaches 0, and for r < 1 the R.E term rises
- * like a root) the bracket's interior points may lie on the steep side.
+ * The x in [lo, hi] minimising g: a scan of `scan` + 1 even points, then Brent's method (parabolic steps
+ * through the three best points, golden-section steps where a parabola would not shrink the bracket fast
+ * enough) between the best point's neighbours to a bracket of at most tol. g should be unimodal within the
+ * scan spacing. The best point seen wins, the bracket's ends included: at a kink (where R·E reaches 0, and
+ * for r < 1 the R.E term rises like a root) the bracket's interior points may lie on the steep side.
  */
 export function minimise1D(
   g: (x: number) => number,
@@ -29,35 +30,90 @@ export function minimise1D(
     }
   }
   const step = (hi - lo) / scan;
-  let a = Math.max(lo, best - step),
+  const a = Math.max(lo, best - step),
     b = Math.min(hi, best + step);
-  let x1 = b - GOLDEN * (b - a),
-    x2 = a + GOLDEN * (b - a);
-  let v1 = g(x1),
-    v2 = g(x2);
-  while (b - a > tol) {
-    if (v1 > v2) {
-      a = x1;
-      x1 = x2;
-      v1 = v2;
-      x2 = a + GOLDEN * (b - a);
-      v2 = g(x2);
-    } else {
-      b = x2;
-      x2 = x1;
-      v2 = v1;
-      x1 = b - GOLDEN * (b - a);
-      v1 = g(x1);
-    }
-  }
-  for (const x of [x1, x2, a, b]) {
-    const v = x === x1 ? v1 : x === x2 ? v2 : g(x);
+  const m = brent(g, a, b, tol);
+  for (const x of [m.x, a, b]) {
+    const v = x === m.x ? m.v : g(x);
     if (v < bestV) {
       bestV = v;
       best = x;
     }
   }
   return best;
+}
+
+/** 1 − the golden ratio's inverse: a golden-section step's share of the larger part of the bracket. */
+const GOLDEN_STEP = 1 - GOLDEN;
+
+/**
+ * Brent's minimisation in [a, b] (Brent 1973, "Algorithms for Minimization without Derivatives", ch. 5):
+ * x the best point so far, w and v the two before it; a parabola through them where it falls inside the
+ * bracket and shrinks it by more than half the step before last, a golden-section step otherwise; until
+ * the bracket about x is at most tol wide. Returns x and g(x).
+ */
+function brent(g: (x: number) => number, lo: number, hi: number, tol: number): { x: number; v: number } {
+  let a = lo,
+    b = hi;
+  let x = a + GOLDEN_STEP * (b - a),
+    w = x,
+    v = x;
+  let fx = g(x),
+    fw = fx,
+    fv = fx;
+  let d = 0,
+    e = 0;
+  const tol1 = tol / 4,
+    tol2 = 2 * tol1;
+  while (b - a > tol && Math.abs(x - (a + b) / 2) > tol2 - (b - a) / 2) {
+    const mid = (a + b) / 2;
+    let golden = true;
+    if (Math.abs(e) > tol1) {
+      const r0 = (x - w) * (fx - fv);
+      let q = (x - v) * (fx - fw);
+      let p = (x - v) * q - (x - w) * r0;
+      q = 2 * (q - r0);
+      if (q > 0) p = -p;
+      else q = -q;
+      const eBefore = e;
+      if (Math.abs(p) < Math.abs(0.5 * q * eBefore) && p > q * (a - x) && p < q * (b - x)) {
+        e = d;
+        d = p / q;
+        const u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = mid > x ? tol1 : -tol1;
+        golden = false;
+      }
+    }
+    if (golden) {
+      e = (x < mid ? b : a) - x;
+      d = GOLDEN_STEP * e;
+    }
+    const u = x + (Math.abs(d) >= tol1 ? d : d > 0 ? tol1 : -tol1);
+    const fu = g(u);
+    if (fu <= fx) {
+      if (u < x) b = x;
+      else a = x;
+      v = w;
+      fv = fw;
+      w = x;
+      fw = fx;
+      x = u;
+      fx = fu;
+    } else {
+      if (u < x) a = u;
+      else b = u;
+      if (fu <= fw || w === x) {
+        v = w;
+        fv = fw;
+        w = u;
+        fw = fu;
+      } else if (fu <= fv || v === x || v === w) {
+        v = u;
+        fv = fu;
+      }
+    }
+  }
+  return { x, v: fx };
 }
 
 /**

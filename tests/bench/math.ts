@@ -4,7 +4,7 @@
  * distances 1.5–20, the cut-off), the worst of them printed beside its goal. With `--before`, the
  * implementation these replaced (tests/support/math-reference) is timed in the same run at each
  * function's worst setting (minutes: the old distance sweep alone takes seconds). Run:
- * npx tsx tests/bench/math.ts [--before] (exits 1 if a goal is missed).
+ * `npm run bench -- math [--before]` or npx tsx tests/bench/math.ts [--before] (exits 1 if a goal is missed).
  */
 import { pathToFileURL } from 'node:url';
 import {

@@ -14,12 +14,11 @@ import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate
 /** The range of f searched by `bestFactor` up to [L,E] = 172°: [1/16, 16] (past it, see factorRange). */
 export const F_RANGE: readonly [number, number] = [1 / 16, 16];
 
-/**
- * The f searched at [L,E]: F_RANGE, its lower end lowered to cos([L,E]/2)/4 — a quarter of the large-r
- * optimum 4cos([L,E]/2), which finite r only raises — once that falls below 1/16 (past ≈ 172°).
- * [L,E] = 180° keeps F_RANGE: every f leaves the error 255 there.
- */
+/** The f searched at [L,E]: F_RANGE, reaching down to cos([L,E]/2)/4 where that falls below 1/16. */
 export function factorRange(leDeg: number): [number, number] {
+  // Its lower end is lowered to cos([L,E]/2)/4 — a quarter of the large-r optimum 4cos([L,E]/2), which
+  // finite r only raises — once that falls below 1/16 (past ≈ 172°). [L,E] = 180° keeps F_RANGE: every f
+  // leaves the error 255 there.
   inRange('le', leDeg, 0, 180);
   const quarter = cosDeg(leDeg / 2) / 4;
   return [leDeg < 180 ? Math.min(F_RANGE[0], quarter) : F_RANGE[0], F_RANGE[1]];
@@ -33,14 +32,13 @@ export interface BestFactor {
   fHigh: number;
 }
 
-/**
- * The RMS of Figure 5's Y over the hemisphere of normals, √(∫ Y² dΩ / 2π), dΩ = sin θ dθ dφ,
- * no N·L cut-off. [L,E] = 180° uses H's limit [−1, 0, 0]. Every panel edge lies on a kink of Y² (where
- * R·E or N·H is clamped) and the panels follow the lobe's width, so the relative accuracy is 1e-6 or better
- * for every r ≥ 1 (tested against the exact 1-D integral at [L,E] = 0° and adaptive quadrature elsewhere).
- * Throws a RangeError for [L,E] outside [0°, 180°], a bad r or f, or r or f·r above 1e8.
- */
+/** The RMS of Figure 5's Y over the hemisphere of normals, √(∫ Y² dΩ / 2π), to 1e-6 relative. */
 export function rmsPixelError(leDeg: number, r: number, f = 4): number {
+  // dΩ = sin θ dθ dφ, no N·L cut-off; [L,E] = 180° uses H's limit [−1, 0, 0]. Every panel edge lies on a
+  // kink of Y² (where R·E or N·H is clamped) and the panels follow the lobe's width, so the relative
+  // accuracy is 1e-6 or better for every r ≥ 1 (tested against the exact 1-D integral at [L,E] = 0° and
+  // adaptive quadrature elsewhere). Throws a RangeError for [L,E] outside [0°, 180°], a bad r or f, or r or
+  // f·r above 1e8.
   inRange('le', leDeg, 0, 180);
   const n = sampledExponents(r, f);
   return rmsOnNodes(rmsNodes(leDeg, r, n), n);
@@ -110,14 +108,12 @@ function bestForRms(leDeg: number, r: number): BestFactor {
   return { f, error: rmsOnNodes(nodes, f * r), fLow: f, fHigh: f };
 }
 
-/**
- * The f in factorRange([L,E]) minimising the largest |Y| over all normals ('max', Table 3's measure) or the
- * solid-angle RMS of Y ('rms'), and that error; the smallest minimiser in that range when several f tie
- * (for small r near 180° a plateau of minimisers may reach below it). r = 0 makes
- * Y ≡ 0 for every f (f = 1/16, fHigh = 16, error 0); so does [L,E] = 180° for 'max', with error 255.
- * Throws a RangeError for [L,E] outside [0°, 180°], a bad r, or an unknown metric.
- */
+/** The f minimising the largest |Y| ('max', Table 3's measure) or the RMS of Y ('rms'), and that error. */
 export function bestFactor(leDeg: number, r: number, metric: 'max' | 'rms' = 'max'): BestFactor {
+  // f is searched in factorRange([L,E]); the smallest minimiser wins when several f tie (for small r near
+  // 180° a plateau of minimisers may reach below the range). r = 0 makes Y ≡ 0 for every f (f = 1/16, fHigh
+  // = 16, error 0); so does [L,E] = 180° for 'max', with error 255. Throws a RangeError for [L,E] outside
+  // [0°, 180°], a bad r, or an unknown metric.
   inRange('le', leDeg, 0, 180);
   exponent('r', r);
   if (metric !== 'max' && metric !== 'rms') {
@@ -128,12 +124,11 @@ export function bestFactor(leDeg: number, r: number, metric: 'max' | 'rms' = 'ma
   return metric === 'max' ? bestForMax(leDeg, r) : bestForRms(leDeg, r);
 }
 
-/**
- * The r → ∞ limit of bestFactor(leDeg, r, 'max') (derivation in the module comment): f = 4cos([L,E]/2),
- * with the error 255·m^{m/(1−m)}(1 − m), m = cos([L,E]/2) (0 at [L,E] = 0°, 255 at 180°). It describes
- * finite r once the meridian lobe is narrow, r·cos²([L,E]/2) ≫ 1 (within 0.01 in f at r = 1000 up to 150°).
- */
+/** The r → ∞ limit of bestFactor(le, r, 'max'): f = 4cos([L,E]/2), error 255·m^{m/(1−m)}(1 − m). */
 export function bestFactorLimit(leDeg: number): { f: number; error: number } {
+  // m = cos([L,E]/2): the error is 0 at [L,E] = 0° and 255 at 180° (derivation in NOTES.md). It describes
+  // finite r once the meridian lobe is narrow, r·cos²([L,E]/2) ≫ 1 (within 0.01 in f at r = 1000 up to
+  // 150°).
   inRange('le', leDeg, 0, 180);
   const m = cosDeg(leDeg / 2);
   if (m >= 1) return { f: 4, error: 0 };
@@ -141,12 +136,11 @@ export function bestFactorLimit(leDeg: number): { f: number; error: number } {
   return { f: 4 * m, error: 255 * Math.pow(m, m / (1 - m)) * (1 - m) };
 }
 
-/**
- * Table 3 at [L,E] = 90° in closed form on the meridian, Y⁺ = 255(t − t^{f/2}) with t = p^{2r}, maximal at
- * t* = (2/f)^{1/(f/2 − 1)} (NOTES.md); the coplanar minimum numerically. Returns what maxPixelError(90, r, f)
- * does: the signed extreme of larger magnitude (the positive one on a tie) and its (φ, θ), θ ≤ 90°.
- */
+/** Table 3 at [L,E] = 90° in closed form on the meridian: what maxPixelError(90, r, f) returns. */
 export function maxPixelError90(r: number, f = 4): MaxError {
+  // Y⁺ = 255(t − t^{f/2}) with t = p^{2r}, maximal at t* = (2/f)^{1/(f/2 − 1)} (NOTES.md); the coplanar
+  // minimum numerically. The result is the signed extreme of larger magnitude (the positive one on a tie)
+  // and its (φ, θ), θ ≤ 90°.
   exponent('r', r);
   const n = blinnExponentOf(r, f);
   if (r === 0) return { value: 0, phiDeg: 45, thetaDeg: 90 };

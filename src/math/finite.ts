@@ -133,14 +133,12 @@ function yAt(s: Scene, phiDeg: number, thetaDeg: number): number {
   return sceneY(s, 0 - st * cosDeg(phiDeg), cosDeg(thetaDeg), st * sinDeg(phiDeg));
 }
 
-/**
- * Figure 5's Y for an eye and light at finite distances, on errorSurface's grid and layout
- * (z[j·nPhi + i] at (phiDeg[i], thetaDeg[j]), φ, θ evenly over [0°, 180°], the normals facing +z).
- * Samples the eye cannot see (E·N < 0, i.e. N_z < 1/d) are 0; see the module comment for the silhouette.
- * At eyeDist = lightDist = Infinity it is errorSurface. Rows θ and 180° − θ are computed once (Y is
- * even in N_y). Pass `out` to reuse its arrays. Throws a RangeError for bad options.
- */
+/** Figure 5's Y for an eye and light at finite distances, on errorSurface's grid and layout. */
 export function errorSurfaceFinite(options: FiniteSurfaceOptions, out?: ErrorSurface): ErrorSurface {
+  // z[j·nPhi + i] at (phiDeg[i], thetaDeg[j]), φ, θ evenly over [0°, 180°], the normals facing +z. Samples
+  // the eye cannot see (E·N < 0, i.e. N_z < 1/d) are 0; NOTES.md explains the silhouette. At eyeDist =
+  // lightDist = Infinity it is errorSurface. Rows θ and 180° − θ are computed once (Y is even in N_y). Pass
+  // `out` to reuse its arrays. Throws a RangeError for bad options.
   const s = sceneOf(options);
   if (s.eyeInf && s.lightInf) return errorSurface(options, out);
   const { nPhi, nTheta } = options;
@@ -435,15 +433,13 @@ function sampleSquare(
   return largest;
 }
 
-/**
- * The extreme of Y with the largest magnitude (signed) over the normals the eye can see, and its
- * (φ, θ) with θ ≤ 90° (Y is even in cos θ). A 2-D search: a coarse grid over φ ∈ [0°, 180°],
- * θ ∈ [0°, 90°] a quarter of the highlight's width apart (at most 2°), sampled only where a bound allows
- * a large |Y|, then compass-search refinement from the best few local extremes of each sign. With both at
- * infinity this is maxPixelError (the 1-D reduction of maxima.ts, which holds only there), cut-off
- * included. Throws a RangeError for bad options.
- */
+/** The signed extreme of Y of largest magnitude over the normals the eye sees, at finite distances, and its (φ, θ). */
 export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
+  // θ ≤ 90° (Y is even in cos θ). A 2-D search: a coarse grid over φ ∈ [0°, 180°], θ ∈ [0°, 90°] a quarter
+  // of the highlight's width apart (at most 2°), sampled only where a bound allows a large |Y|, then
+  // compass-search refinement from the best few local extremes of each sign. With both at infinity this is
+  // maxPixelError (the 1-D reduction of maxima.ts, which holds only there), cut-off included. Throws a
+  // RangeError for bad options.
   const s = sceneOf(options);
   if (s.eyeInf && s.lightInf) return maxPixelError(options.leDeg, s.r, options.f ?? 4, s.cutoff);
   sampledExponents(s.r, options.f ?? 4);
@@ -535,12 +531,10 @@ export interface DistanceSweep {
   atInfinity: MaxError;
 }
 
-/**
- * The plot "largest error against d": maxPixelErrorFinite at `count` distances log-spaced from dMin
- * (default 1.5) to dMax (default 50), for the eye, a point light, or both at d; and the value at infinity.
- * Throws a RangeError for bad options (dMin must be above 1, dMax ≥ dMin, count in [2, 1024]).
- */
+/** The largest error against d: maxPixelErrorFinite at `count` log-spaced distances, and at infinity. */
 export function maxErrorAgainstDistance(o: DistanceSweepOptions): DistanceSweep {
+  // Distances from dMin (default 1.5) to dMax (default 50), for the eye, a point light, or both at d. Throws
+  // a RangeError for bad options (dMin must be above 1, dMax ≥ dMin, count in [2, 1024]).
   const vary = o.vary ?? 'eye';
   if (vary !== 'eye' && vary !== 'light' && vary !== 'both') {
     throw new RangeError(`vary must be 'eye', 'light' or 'both', got ${String(vary)}`);
@@ -596,16 +590,14 @@ function anglesAt(s: Scene, psi: number): [number, number] {
   return [aL, aE];
 }
 
-/**
- * The highlight point of a finite scene — the normal N = H(P) in the plane of L and E (θ = 90°),
- * where R·E = N·H = 1 — and the local [L,E] there, which explains the finite-distance error: the largest
- * error stays close to Table 3's value at the local angle (tested), and to first order in 1/d an eye at
- * distance d sees the local angle [L,E] + sin([L,E]/2)/d radians. Solved by bisection on ψ (N's angle from
- * +z towards L) in [0, [L,E]], where the angle of L plus that of E, less 2ψ, changes sign. When that
- * bisector points away from L + E (a local angle past 180°, an eye or light very close) there is no
- * highlight there: `visible` is false, as it is when the eye cannot see the point.
- */
+/** A finite scene's highlight point (N = H(P) in the plane of L and E) and the local [L,E] there. */
 export function highlightPoint(options: FiniteOptions): HighlightPoint {
+  // There R·E = N·H = 1. The local angle explains the finite-distance error: the largest error stays close
+  // to Table 3's value at the local angle (tested), and to first order in 1/d an eye at distance d sees the
+  // local angle [L,E] + sin([L,E]/2)/d radians. Solved by bisection on ψ (N's angle from +z towards L) in
+  // [0, [L,E]], where the angle of L plus that of E, less 2ψ, changes sign. When that bisector points away
+  // from L + E (a local angle past 180°, an eye or light very close) there is no highlight there: `visible`
+  // is false, as it is when the eye cannot see the point.
   const s = sceneOf(options);
   const g = (psi: number) => {
     const [aL, aE] = anglesAt(s, psi);

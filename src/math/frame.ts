@@ -27,11 +27,10 @@ export function normalFromAngles(out: Vec3, phiDeg: number, thetaDeg: number): V
   return set(out, 0 - st * cosDeg(phiDeg), cosDeg(thetaDeg), st * sinDeg(phiDeg));
 }
 
-/**
- * The inverse of `normalFromAngles` for a unit N: θ = acos N_y in [0°, 180°], φ = atan2(N_z, −N_x) in
- * (−180°, 180°] (in [0°, 180°] exactly when N_z ≥ 0). At the poles θ = 0° or 180° φ is arbitrary: 0.
- */
+/** The inverse of `normalFromAngles` for a unit N (Figure 4's φ, θ): θ = acos N_y, φ = atan2(N_z, −N_x). */
 export function anglesFromNormal(N: ReadonlyVec3): { phiDeg: number; thetaDeg: number } {
+  // θ is in [0°, 180°], φ in (−180°, 180°] (in [0°, 180°] exactly when N_z ≥ 0). At the poles θ = 0° or 180°
+  // φ is arbitrary: 0.
   const x = N[0],
     z = N[2];
   const phiDeg = x === 0 && z === 0 ? 0 : Math.atan2(z, -x) / DEG;
@@ -45,17 +44,15 @@ export interface FrameBasis {
   z: Vec3;
 }
 
-/**
- * Puts any L, N, E (unnormalised allowed) into the paper's frame: z along E, L in the xz-plane with x ≤ 0.
- * Returns [L,E], the normal's (φ, θ), N in the frame, and the basis for going back (`fromPaperFrame`).
- * When L is parallel to E the LHE plane is undefined and any plane through E serves: the basis is then
- * chosen from the world axis least aligned with E. Throws a RangeError for zero or non-finite vectors.
- */
+/** Puts any L, N, E into the paper's frame (z along E, L in the xz-plane, x ≤ 0): [L,E], φ, θ, N, basis. */
 export function toPaperFrame(
   L: ReadonlyVec3,
   N: ReadonlyVec3,
   E: ReadonlyVec3,
 ): { leDeg: number; phiDeg: number; thetaDeg: number; normal: Vec3; basis: FrameBasis } {
+  // Unnormalised vectors are allowed; the basis goes back (`fromPaperFrame`). When L is parallel to E the
+  // LHE plane is undefined and any plane through E serves: the basis is then chosen from the world axis
+  // least aligned with E. Throws a RangeError for zero or non-finite vectors.
   const l = unit([0, 0, 0], 'L', L),
     n = unit([0, 0, 0], 'N', N),
     z = unit([0, 0, 0], 'E', E);

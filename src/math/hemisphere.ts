@@ -66,11 +66,7 @@ function gradedBreaks(a: number, b: number, c: number, s: number, extra: readonl
   return pts.filter((p, i) => i === 0 || p > (pts[i - 1] as number));
 }
 
-/**
- * A composite `order`-point Gauss–Legendre rule for ∫_a^b, on panels graded geometrically about c with
- * smallest panel width s (breakpoints c ± s·2^k), plus any `extra` breakpoints (put them where the
- * integrand has a kink). Throws a RangeError unless a < b and s > 0.
- */
+/** A composite Gauss–Legendre rule for ∫_a^b on panels graded geometrically about c. */
 export function gradedRule(
   a: number,
   b: number,
@@ -79,6 +75,8 @@ export function gradedRule(
   order = 16,
   extra: readonly number[] = [],
 ): Rule1D {
+  // `order` points a panel; the smallest panel is s wide (breakpoints c ± s·2^k), plus any `extra`
+  // breakpoints (put them where the integrand has a kink). Throws a RangeError unless a < b and s > 0.
   finite('a', a);
   finite('b', b);
   if (!(a < b)) throw new RangeError(`a must be below b, got [${a}, ${b}]`);
@@ -115,20 +113,18 @@ export interface HemisphereRule {
   wTheta: Float64Array;
 }
 
-/**
- * The graded hemisphere rule centred on (φc, θ = 90°) — the highlight N = H when φc = 90° − [L,E]/2 — with
- * smallest panel `scale` radians in both φ and θ, and `order` Gauss points per panel. A φ breakpoint is put
- * at φc + 90°: for φc = φ_H, N·H = sin θ cos(φ − φ_H) vanishes there, where (N·H)^n is clamped.
- * With `evenInY` the rule covers θ ∈ [0°, 90°] only, with doubled weights: exact for integrands even in
- * N_y = cos θ, as every integrand here is (L, E and the eye and light positions lie in the xz-plane,
- * so the mirror y → −y maps the configuration onto itself), at half the cost.
- */
+/** The graded hemisphere rule centred on (φc, θ = 90°), the highlight N = H when φc = 90° − [L,E]/2. */
 export function hemisphereRule(
   phiCenterDeg: number,
   scale: number,
   order = 16,
   evenInY = false,
 ): HemisphereRule {
+  // Its smallest panel is `scale` radians in both φ and θ, with `order` Gauss points per panel. A φ
+  // breakpoint is put at φc + 90°: for φc = φ_H, N·H = sin θ cos(φ − φ_H) vanishes there, where (N·H)^n is
+  // clamped. With `evenInY` the rule covers θ ∈ [0°, 90°] only, with doubled weights: exact for integrands
+  // even in N_y = cos θ, as every integrand here is (L, E and the eye and light positions lie in the xz-
+  // plane, so the mirror y → −y maps the configuration onto itself), at half the cost.
   inRange('phiCenter', phiCenterDeg, 0, 180);
   const rp = gradedRule(0, Math.PI, phiCenterDeg * DEG, scale, order, [(phiCenterDeg + 90) * DEG]);
   const rt = gradedRule(0, evenInY ? Math.PI / 2 : Math.PI, Math.PI / 2, scale, order);
@@ -143,14 +139,12 @@ export function hemisphereRule(
   };
 }
 
-/**
- * ∫ g(N) dΩ over the hemisphere N_z ≥ 0 with the given rule; g receives N's components (no allocation
- * per sample). The rule is exact for a constant: Σ w = 2π up to rounding.
- */
+/** ∫ g(N) dΩ over the hemisphere N_z ≥ 0 with the given rule (g gets N's components: no allocation). */
 export function integrateHemisphere(
   rule: HemisphereRule,
   g: (nx: number, ny: number, nz: number) => number,
 ): number {
+  // The rule is exact for a constant: Σ w = 2π up to rounding.
   const { cosPhi, sinPhi, wPhi, cosTheta, sinTheta, wTheta } = rule;
   let total = 0;
   for (let i = 0; i < cosPhi.length; i++) {
@@ -166,12 +160,10 @@ export function integrateHemisphere(
   return total;
 }
 
-/**
- * The highlight's angular scale in radians for an R.E exponent r and an N.H exponent n: both lobes fall
- * like exp(−2rν²) and exp(−nν²/2) near H, so 1/√(1 + max(n, 4r)) is the narrower one's width (eq. 5's
- * Taylor argument). The hemisphere rules and the finite-eye grid are graded on it.
- */
+/** The highlight's angular scale in radians, 1/√(1 + max(n, 4r)) (eq. 5's Taylor argument). */
 export function lobeWidth(n: number, r: number): number {
+  // Both lobes fall like exp(−2rν²) and exp(−nν²/2) near H, so that is the narrower one's width. The
+  // hemisphere rules and the finite-eye grid are graded on it.
   return 1 / Math.sqrt(1 + Math.max(n, 4 * r));
 }
 

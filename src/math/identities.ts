@@ -21,12 +21,10 @@ export function coplanarReFromNh(nh: number): number {
   return 2 * nh * nh - 1;
 }
 
-/**
- * Eq. 5: the f with cos^r ρ = cos^{fr} ν for ρ = 2ν, f = log(cos ρ)/log(cos ν), independent of r.
- * ρ = 0 gives the limit 4; ρ ≥ 90° gives Infinity (no finite f brings cos^{fr} ν down to cos ρ ≤ 0).
- * Throws a RangeError for ρ outside [0°, 180°).
- */
+/** Eq. 5: the f with cos^r ρ = cos^{fr} ν for ρ = 2ν, f = log(cos ρ)/log(cos ν), independent of r. */
 export function requiredF(rhoDeg: number): number {
+  // ρ = 0 gives the limit 4; ρ ≥ 90° gives Infinity (no finite f brings cos^{fr} ν down to cos ρ ≤ 0).
+  // Throws a RangeError for ρ outside [0°, 180°).
   inRange('rho', rhoDeg, 0, 180);
   if (rhoDeg === 180) throw new RangeError('rho must be below 180° (N·H = 0 there), got 180');
   if (rhoDeg >= 90) return Infinity;
@@ -70,10 +68,7 @@ export function reEq9(nh: number, lhn: number): number {
   return 2 * nh * nh - 1 + 2 * lhn * lhn;
 }
 
-/**
- * Eq. 10/13: (L·E)² + (E·N)² + (N·L)² − 2(L·E)(E·N)(N·L) − 1 + (L×E·N)², which is 0 for any three unit
- * vectors. Returns the left-hand side.
- */
+/** Eq. 10/13's left-hand side, (L·E)² + (E·N)² + (N·L)² − 2(L·E)(E·N)(N·L) − 1 + (L×E·N)²: 0 for unit vectors. */
 export function eq10(L: ReadonlyVec3, E: ReadonlyVec3, N: ReadonlyVec3): number {
   const le = dot(L, E),
     en = dot(E, N),
@@ -82,16 +77,14 @@ export function eq10(L: ReadonlyVec3, E: ReadonlyVec3, N: ReadonlyVec3): number 
   return le * le + en * en + nl * nl - 2 * le * en * nl - 1 + t * t;
 }
 
-/**
- * Eq. 11: |MᵀM| and |M|² for M = [L|E|N] (any vectors, not only unit ones). MᵀM is the Gram matrix of
- * dot products, so for unit vectors |MᵀM| = 1 + 2(L·E)(E·N)(N·L) − (L·E)² − (E·N)² − (N·L)², and
- * |M| = L×E·N: equating the two gives eq. 10 (Paeth's proof).
- */
+/** Eq. 11: |MᵀM| and |M|² for M = [L|E|N] (any vectors); equal, they give eq. 10 (Paeth's proof). */
 export function eq11(
   L: ReadonlyVec3,
   E: ReadonlyVec3,
   N: ReadonlyVec3,
 ): { gram: number; detSquared: number } {
+  // MᵀM is the Gram matrix of dot products, so for unit vectors |MᵀM| = 1 + 2(L·E)(E·N)(N·L) − (L·E)² −
+  // (E·N)² − (N·L)², and |M| = L×E·N.
   const ll = dot(L, L),
     ee = dot(E, E),
     nn = dot(N, N),

@@ -16,11 +16,10 @@ export interface MaxError {
   thetaDeg: number;
 }
 
-/**
- * Y⁺ = 255((1 − 2cos²β·sin²ν)^r − cos^n ν): Y on the meridian through H at ν from H (p = cos ν,
- * s = sin²(ν/2)), where R·E = 2cos²β·p² − cos 2β = 1 − 2cos²β·sin²ν (eq. 7), exact for any exponent.
- */
+/** Y⁺ = 255((1 − 2cos²β·sin²ν)^r − cos^n ν): Y on the meridian through H at ν from H (eq. 7). */
 export function yMeridian(p: number, s: number, cb2: number, r: number, n: number): number {
+  // p = cos ν, s = sin²(ν/2); there R·E = 2cos²β·p² − cos 2β = 1 − 2cos²β·sin²ν (eq. 7), exact for any
+  // exponent.
   return 255 * (powOneMinus(2 * cb2 * sinSquared(p, s), r) - cosPow(p, s, n));
 }
 
@@ -39,12 +38,10 @@ function nearGrazing(n: number): number {
   return p > 0 ? p : Number.MIN_VALUE;
 }
 
-/**
- * The two extremes maxPixelError compares, without the cut-off: u = max Y⁺ on the meridian through H and
- * v = −min Y⁻ in the plane of L and E (NOTES.md, "The best factor"); maxPixelError's extreme is u when
- * u ≥ v, else −v. For inputs already checked (n = f·r).
- */
+/** maxPixelError's two candidates without the cut-off: u = max Y⁺ on the meridian, v = −min Y⁻ in the plane. */
 export function meridianAndPlane(leDeg: number, r: number, n: number): { u: number; v: number } {
+  // u is on the meridian through H, v in the plane of L and E (NOTES.md, "The best factor"); maxPixelError's
+  // extreme is u when u ≥ v, else −v. For inputs already checked (n = f·r).
   const cb = cosDeg(leDeg / 2),
     cb2 = cb * cb;
   const m = Math.max(n, r, 1);
@@ -55,17 +52,15 @@ export function meridianAndPlane(leDeg: number, r: number, n: number): { u: numb
   return { u: upper(up.p, up.s), v: -lower(lo.p, lo.s) };
 }
 
-/**
- * Table 3: the extreme of Y = 255((R·E)^r − (N·H)^{fr}) over all normals with φ, θ ∈ [0°, 180°] that has
- * the largest magnitude, signed, with its (φ, θ); with `cutoff`, over the normals with N·L > 0 only (Y is
- * 0 elsewhere). [L,E] = 180° returns the limit (255 at N = [0, 1, 0] as H → [−1, 0, 0]; 0 with the
- * cut-off, which then zeroes every normal). r = 0 (both models constant 1) gives 0 at the highlight.
- * With the cut-off the largest Y may be a supremum, approached as N → ŷ on the boundary N·L = 0 (past
- * [L,E] = 90°, when f·r is small): that supremum is returned, at a drawn normal attaining it to 0.01.
- * Exact for every finite exponent (computed in the angle from H, no dot product to round past 1).
- * Throws a RangeError for [L,E] outside [0°, 180°], a negative or non-finite r or f, or f·r = Infinity.
- */
+/** Table 3: the signed extreme of Y = 255((R·E)^r − (N·H)^{fr}) of largest magnitude over all normals, with its (φ, θ). */
 export function maxPixelError(leDeg: number, r: number, f = 4, cutoff = false): MaxError {
+  // Over φ, θ ∈ [0°, 180°]; with `cutoff`, over the normals with N·L > 0 only (Y is 0 elsewhere). [L,E] =
+  // 180° returns the limit (255 at N = [0, 1, 0] as H → [−1, 0, 0]; 0 with the cut-off, which then zeroes
+  // every normal). r = 0 (both models constant 1) gives 0 at the highlight. With the cut-off the largest Y
+  // may be a supremum, approached as N → ŷ on the boundary N·L = 0 (past [L,E] = 90°, when f·r is small):
+  // that supremum is returned, at a drawn normal attaining it to 0.01. Exact for every finite exponent
+  // (computed in the angle from H, no dot product to round past 1). Throws a RangeError for [L,E] outside
+  // [0°, 180°], a negative or non-finite r or f, or f·r = Infinity.
   inRange('le', leDeg, 0, 180);
   exponent('r', r);
   const n = blinnExponentOf(r, f);

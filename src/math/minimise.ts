@@ -5,13 +5,7 @@
 
 const GOLDEN = (Math.sqrt(5) - 1) / 2;
 
-/**
- * The x in [lo, hi] minimising g: a scan of `scan` + 1 even points, then Brent's method (parabolic steps
- * through the three best points, golden-section steps where a parabola would not shrink the bracket fast
- * enough) between the best point's neighbours to a bracket of at most tol. g should be unimodal within the
- * scan spacing. The best point seen wins, the bracket's ends included: at a kink (where R·E reaches 0, and
- * for r < 1 the R.E term rises like a root) the bracket's interior points may lie on the steep side.
- */
+/** The x in [lo, hi] minimising g: an even scan, then Brent's method to a bracket of at most tol. */
 export function minimise1D(
   g: (x: number) => number,
   lo: number,
@@ -19,6 +13,11 @@ export function minimise1D(
   scan: number,
   tol: number,
 ): number {
+  // The scan has `scan` + 1 points; Brent's method (parabolic steps through the three best points, golden-
+  // section steps where a parabola would not shrink the bracket fast enough) refines between the best
+  // point's neighbours. g should be unimodal within the scan spacing. The best point seen wins, the
+  // bracket's ends included: at a kink (where R·E reaches 0, and for r < 1 the R.E term rises like a root)
+  // the bracket's interior points may lie on the steep side.
   let best = lo,
     bestV = Infinity;
   for (let k = 0; k <= scan; k++) {
@@ -125,13 +124,11 @@ export interface AnglePoint {
   s: number;
 }
 
-/**
- * The point with p in [pMin, 1] maximising g(p, s): minimise1D in w = p^m (m, the larger exponent,
- * spreads a narrow peak near p = 1 over w; s = −expm1(log w / m)/2 keeps its precision however large m
- * is) and in p itself (a peak at small p, which w = p^m squeezes below resolution, and where pMin^m
- * underflows), the better of the two.
- */
+/** The point with p in [pMin, 1] maximising g(p, s): the better of minimise1D in w = p^m and in p. */
 export function argmaxAngle(g: (p: number, s: number) => number, m: number, pMin = 0): AnglePoint {
+  // m, the larger exponent, spreads a narrow peak near p = 1 over w; s = −expm1(log w / m)/2 keeps its
+  // precision however large m is. The search in p itself finds a peak at small p, which w = p^m squeezes
+  // below resolution, and where pMin^m underflows.
   const fromW = (w: number): AnglePoint => {
     const s = w > 0 ? -Math.expm1(Math.log(w) / m) / 2 : 0.5;
     return s <= (1 - pMin) / 2 ? { p: 1 - 2 * s, s } : { p: pMin, s: (1 - pMin) / 2 };
@@ -144,16 +141,15 @@ export function argmaxAngle(g: (p: number, s: number) => number, m: number, pMin
   return at(inP) > at(inW) ? inP : inW;
 }
 
-/**
- * Bisection on a predicate that is false at `lo` and true at `hi` (and flips once in between): the final
- * bracket [a, b], pred(a) false and pred(b) true, with b − a ≤ tol (or as narrow as doubles allow).
- */
+/** Bisection on a predicate false at `lo` and true at `hi`: the final bracket [a, b], b − a ≤ tol. */
 export function bisectWhere(
   pred: (x: number) => boolean,
   lo: number,
   hi: number,
   tol: number,
 ): [number, number] {
+  // The predicate flips once in between; pred(a) is false and pred(b) true, with b − a ≤ tol or as narrow as
+  // doubles allow.
   let a = lo,
     b = hi;
   while (b - a > tol) {
@@ -165,11 +161,7 @@ export function bisectWhere(
   return [a, b];
 }
 
-/**
- * A bracket [a, b] of g's sign change, g(a) < 0 ≤ g(b) (ga, gb given), narrowed to b − a ≤ tol by the
- * Illinois variant of regula falsi: the secant's zero, halving the value kept at an end that stays, so
- * that both ends close in superlinearly (bisection where the secant falls outside or doubles run out).
- */
+/** A bracket [a, b] of g's sign change (g(a) < 0 ≤ g(b)) narrowed to b − a ≤ tol by the Illinois method. */
 export function closeBracket(
   g: (x: number) => number,
   lo: number,
@@ -178,6 +170,9 @@ export function closeBracket(
   gHi: number,
   tol: number,
 ): [number, number] {
+  // ga and gb are given. The Illinois variant of regula falsi takes the secant's zero, halving the value
+  // kept at an end that stays, so that both ends close in superlinearly (bisection where the secant falls
+  // outside or doubles run out).
   let a = lo,
     b = hi,
     ga = gLo,
@@ -200,10 +195,7 @@ export function closeBracket(
   return [a, b];
 }
 
-/**
- * The first x in [lo, hi] where g changes sign: a scan of `scan` + 1 even points for the first sign change
- * (so g need not be monotone), then closeBracket inside it to |Δx| ≤ tol. Null when the scan sees none.
- */
+/** The first x in [lo, hi] where g changes sign, to |Δx| ≤ tol, or null. */
 export function firstCrossing(
   g: (x: number) => number,
   lo: number,
@@ -211,6 +203,8 @@ export function firstCrossing(
   scan: number,
   tol: number,
 ): number | null {
+  // A scan of `scan` + 1 even points finds the first sign change (so g need not be monotone), then
+  // closeBracket narrows it. Null when the scan sees none.
   const gLo = g(lo),
     below = gLo < 0;
   let prev = lo,
@@ -237,12 +231,10 @@ export interface Slopes {
   d2s: number;
 }
 
-/**
- * The x in [lo, hi] minimising a smooth unimodal g given with its derivatives: an end when g rises from
- * lo or falls to hi, else the zero of g′ by Newton steps kept inside the bracket where g′ changes sign
- * (bisection when a step leaves it or g″ ≤ 0), to |Δx| ≤ tol.
- */
+/** The x in [lo, hi] minimising a smooth unimodal g given with its derivatives, to |Δx| ≤ tol. */
 export function minimiseBySlope(g: (x: number) => Slopes, lo: number, hi: number, tol: number): number {
+  // An end when g rises from lo or falls to hi, else the zero of g′ by Newton steps kept inside the bracket
+  // where g′ changes sign (bisection when a step leaves it or g″ ≤ 0).
   const atLo = g(lo);
   if (atLo.ds >= 0) return lo;
   const atHi = g(hi);

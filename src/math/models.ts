@@ -8,11 +8,10 @@
  */
 import { blinnExponentOf, exponent, finite } from './validate.ts';
 
-/**
- * max(x, 0)^e for e ≥ 0, with 0^0 = 1. Computed as exp(e·log x), as GLSL's pow is (via exp2/log2): in V8
- * this is about three times faster than Math.pow and within a few ulps of it for the exponents used here.
- */
+/** max(x, 0)^e for e ≥ 0, with 0^0 = 1, computed as exp(e·log x) as GLSL's pow is. */
 export function clampedPow(x: number, e: number): number {
+  // GLSL's pow goes via exp2/log2: in V8 this is about three times faster than Math.pow and within a few
+  // ulps of it for the exponents used here.
   return x > 0 ? Math.exp(e * Math.log(x)) : e === 0 ? 1 : 0;
 }
 

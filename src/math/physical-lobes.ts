@@ -29,11 +29,9 @@ function roughness(alpha: number): number {
   return alpha;
 }
 
-/**
- * Beckmann's distribution D(c) = exp((c² − 1)/(α²c²))/(π α² c⁴) for c = N·H > 0, and 0 for c ≤ 0.
- * Throws a RangeError naming alpha below 1e−150, where α² underflows (and D would be 0/0).
- */
+/** Beckmann's distribution D(c) = exp((c² − 1)/(α²c²))/(π α² c⁴) for c = N·H > 0, and 0 for c ≤ 0. */
 export function beckmannD(nh: number, alpha: number): number {
+  // Throws a RangeError naming alpha below 1e−150, where α² underflows (and D would be 0/0).
   finite('nh', nh);
   roughness(alpha);
   if (nh <= 0) return 0;
@@ -62,11 +60,9 @@ export function schlickFresnel(f0: number, cos: number): number {
   return f0 + (1 - f0) * m * m * m * m * m;
 }
 
-/**
- * Cook & Torrance 1982's geometric attenuation min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)), 0 where
- * E·H ≤ 0. Throws a RangeError naming a non-finite argument.
- */
+/** Cook & Torrance 1982's geometric attenuation min(1, 2(N·H)(N·E)/(E·H), 2(N·H)(N·L)/(E·H)). */
 export function cookTorranceG(nh: number, ne: number, nl: number, eh: number): number {
+  // 0 where E·H ≤ 0. Throws a RangeError naming a non-finite argument.
   finite('nh', nh);
   finite('ne', ne);
   finite('nl', nl);
@@ -74,12 +70,7 @@ export function cookTorranceG(nh: number, ne: number, nl: number, eh: number): n
   return Math.max(0, Math.min(1, (2 * nh * ne) / eh, (2 * nh * nl) / eh));
 }
 
-/**
- * Cook–Torrance's specular BRDF D F G / (4 (N·L)(N·E)) with Beckmann D (unit vectors L, N, E), F = 1
- * unless f0 is given (Schlick), G as cookTorranceG unless `geometry` is false. 0 where N·L ≤ 0 or
- * N·E ≤ 0 (outside the BRDF's domain, which includes L = −E, where N·L = −N·E). Throws a RangeError for a
- * bad α or f0, or a vector with a non-finite component (naming L, N or E).
- */
+/** Cook–Torrance's specular BRDF D F G / (4 (N·L)(N·E)) with Beckmann D, for unit vectors L, N, E. */
 export function cookTorrance(
   L: ReadonlyVec3,
   N: ReadonlyVec3,
@@ -88,6 +79,9 @@ export function cookTorrance(
   f0?: number,
   geometry = true,
 ): number {
+  // F = 1 unless f0 is given (Schlick), G as cookTorranceG unless `geometry` is false. 0 where N·L ≤ 0 or
+  // N·E ≤ 0 (outside the BRDF's domain, which includes L = −E, where N·L = −N·E). Throws a RangeError for a
+  // bad α or f0, or a vector with a non-finite component (naming L, N or E).
   finiteVector('L', L);
   finiteVector('N', N);
   finiteVector('E', E);
@@ -127,12 +121,10 @@ export function normalizedBlinnPhong(nh: number, n: number, kind: BlinnPhongNorm
   return blinnPhongNormalization(n, kind) * clampedPow(Math.min(1, nh), n);
 }
 
-/**
- * three.js r187's BRDF_BlinnPhong (MeshPhongMaterial's specular): F_Schlick(f0, 1, E·H)·(1/4)·D_BlinnPhong,
- * D_BlinnPhong = (n/2 + 1)/π·(N·H)^n, F with Epic's fit 2^((−5.55473 c − 6.98316) c) for (1 − c)⁵.
- * N·H and E·H are clamped to [0, 1] as three.js's saturate does.
- */
+/** three.js r187's BRDF_BlinnPhong (MeshPhongMaterial's specular): F_Schlick(f0, 1, E·H)·D_BlinnPhong/4. */
 export function threeJsBlinnPhong(nh: number, eh: number, n: number, f0: number): number {
+  // D_BlinnPhong = (n/2 + 1)/π·(N·H)^n, F with Epic's fit 2^((−5.55473 c − 6.98316) c) for (1 − c)⁵. N·H and
+  // E·H are clamped to [0, 1] as three.js's saturate does.
   inRange('f0', f0, 0, 1);
   exponent('n', n);
   const c = Math.min(1, Math.max(0, finite('eh', eh)));
@@ -231,16 +223,14 @@ function accumulate(rule: HemisphereRule, o: Required<ReferenceOptions>, alpha: 
   return s;
 }
 
-/**
- * Hall 1989 as quoted by the paper: the SHAPES of the R.E lobe (R·E)^r and the N.H lobe
- * (N·H)^{fr} against a Beckmann lobe of matching exponent n = f·r (α = √(2/(n + 2))) over the hemisphere
- * of normals of the paper's frame (eye and light at infinity), each normalised to 1 at N = H, weighted by
- * solid angle (graded Gauss–Legendre, hemisphere.ts). The reference is D(N·H)/D(1) ('beckmann'), or the
- * Cook–Torrance radiance D·G/(4 N·E) over its value at N = H ('cookTorrance'; [L,E] < 180°, since N·E = 0 at
- * N = H there). Throws a RangeError for bad options, r = 0 (no lobe), or [L,E] = 180° with the cut-off
- * (no normal is lit: every lobe is 0).
- */
+/** Hall 1989 as the paper quotes it: the shapes of the R.E and N.H lobes against a Beckmann lobe. */
 export function compareToReference(options: ReferenceOptions): ReferenceComparison {
+  // The lobes (R·E)^r and (N·H)^{fr} are compared with a Beckmann lobe of matching exponent n = f·r (α =
+  // √(2/(n + 2))) over the hemisphere of normals of the paper's frame (eye and light at infinity), each
+  // normalised to 1 at N = H, weighted by solid angle (graded Gauss–Legendre, hemisphere.ts). The reference
+  // is D(N·H)/D(1) ('beckmann'), or the Cook–Torrance radiance D·G/(4 N·E) over its value at N = H
+  // ('cookTorrance'; [L,E] < 180°, since N·E = 0 at N = H there). Throws a RangeError for bad options, r = 0
+  // (no lobe), or [L,E] = 180° with the cut-off (no normal is lit: every lobe is 0).
   const o: Required<ReferenceOptions> = {
     leDeg: inRange('le', options.leDeg, 0, 180),
     r: inRange('r', options.r, 0, MAX_SAMPLED_EXPONENT),

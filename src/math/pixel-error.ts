@@ -21,12 +21,10 @@ export function cosPow(p: number, s: number, n: number): number {
   return s < 0.25 ? powOneMinus(2 * s, n) : clampedPow(p, n);
 }
 
-/**
- * Y⁻ = 255((cos 2ν)^r − cos^n ν): Figure 5's Y for the coplanar normal at ν from H (N·H = p = cos ν,
- * s = sin²(ν/2)), where R·E = 2p² − 1 = 1 − 2sin²ν (eq. 3), both clamped at 0; the negated eq. 6 with
- * n = fr. Exact for any exponent (no dot product rounds to 1 + ε). Unchecked (an inner-loop kernel).
- */
+/** Y⁻ = 255((cos 2ν)^r − cos^n ν): Figure 5's Y for the coplanar normal at ν from H (the negated eq. 6). */
 export function yCoplanar(p: number, s: number, r: number, n: number): number {
+  // N·H = p = cos ν, s = sin²(ν/2), where R·E = 2p² − 1 = 1 − 2sin²ν (eq. 3), both clamped at 0, n = fr.
+  // Exact for any exponent (no dot product rounds to 1 + ε). Unchecked (an inner-loop kernel).
   return 255 * (powOneMinus(2 * sinSquared(p, s), r) - cosPow(p, s, n));
 }
 
@@ -133,12 +131,11 @@ function errorRow(
   }
 }
 
-/**
- * Figure 5: Y = 255((R·E)^r − (N·H)^{fr}) on an nPhi × nTheta grid of the paper's frame, no N·L cut-off
- * unless asked. [L,E] = 180° uses the limit H = [−1, 0, 0]. Y is even in cos θ (it depends on N only
- * through N·L and N·E), so rows θ and 180° − θ are computed once. Pass `out` to reuse its arrays.
- */
+/** Figure 5: Y = 255((R·E)^r − (N·H)^{fr}) on an nPhi × nTheta grid of the paper's frame. */
 export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): ErrorSurface {
+  // No N·L cut-off unless asked. [L,E] = 180° uses the limit H = [−1, 0, 0]. Y is even in cos θ (it depends
+  // on N only through N·L and N·E), so rows θ and 180° − θ are computed once. Pass `out` to reuse its
+  // arrays.
   const { leDeg, r, n, nPhi, nTheta, cutoff } = surfaceOptions(options);
   const { phiDeg, thetaDeg, z, cosPhi, sinPhi } = surfaceGrid(nPhi, nTheta, out);
   // L = [−sin a, 0, cos a] and N·H = N·(L+E)/|L+E| with (L+E)/|L+E| = [−sin(a/2), 0, cos(a/2)], exact up

@@ -67,11 +67,9 @@ function reKinkTheta(lx: number, lz: number, cp: number, sp: number): number[] {
   return q > 0 && q < 1 ? [Math.asin(Math.sqrt(q))] : [];
 }
 
-/**
- * The nodes of ∫ Y² dΩ at [L,E] = leDeg for the R.E exponent r (checked by the caller), graded on the lobe
- * width of N.H exponents up to nMax. Shared over f by bestFactor.
- */
+/** The nodes of ∫ Y² dΩ at [L,E] = leDeg for R.E exponent r, graded on the N.H exponents up to nMax. */
 export function rmsNodes(leDeg: number, r: number, nMax: number): RmsNodes {
+  // r is checked by the caller. The nodes are shared over f by bestFactor.
   const lx = 0 - sinDeg(leDeg),
     lz = cosDeg(leDeg),
     hx = 0 - sinDeg(leDeg / 2),
@@ -126,11 +124,9 @@ export function rmsOnNodes(q: RmsNodes, n: number): number {
   return Math.sqrt(total / (2 * Math.PI));
 }
 
-/**
- * S(x) = ∫ Y² dΩ on the nodes for the N.H exponent n = r·e^x (x = log f) and its first two derivatives in
- * x, from one exp per node: with b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ.
- */
+/** S(x) = ∫ Y² dΩ on the nodes for n = r·e^x (x = log f), and its first two derivatives in x. */
 export function rmsSlopes(q: RmsNodes, r: number, x: number): { s: number; ds: number; d2s: number } {
+  // One exp per node: with b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ.
   const n = r * Math.exp(x),
     logCut = Math.log(negligibleBelow(n));
   let s = 0,

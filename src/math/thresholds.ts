@@ -9,13 +9,11 @@ import { maxPixelError } from './maxima.ts';
 import { firstCrossing } from './minimise.ts';
 import { exponent, finite, inRange } from './validate.ts';
 
-/**
- * Eq. 6 / Table 2's text ("when the exponent is less than 5 … the maximum pixel error may be from 10 to
- * greater than 60"): the smallest r in [rMin, rMax] at which the worst coplanar |error| with factor f crosses `level` (for
- * f = 4 it falls as r grows; for other f it tends to a constant), scanned in log r. Null when the scan sees
- * no crossing.
- */
+/** Table 2's text: the smallest r in [rMin, rMax] where the worst coplanar |error| with factor f crosses `level`. */
 export function coplanarExponentAt(level: number, f = 4, rMin = 1, rMax = 1000): number | null {
+  // The paper: "when the exponent is less than 5 … the maximum pixel error may be from 10 to greater than
+  // 60" (eq. 6). For f = 4 the error falls as r grows; for other f it tends to a constant. Scanned in log r;
+  // null when the scan sees no crossing.
   finite('level', level);
   exponent('f', f);
   exponent('rMin', rMin);
@@ -25,12 +23,7 @@ export function coplanarExponentAt(level: number, f = 4, rMin = 1, rMax = 1000):
   return lr === null ? null : Math.exp(lr);
 }
 
-/**
- * The paper's last section ("standard deviations … less than 10 for exponents of 40 and [L,E] less than
- * 120°"): the smallest [L,E] at which the standard deviation of Figure 5's surface (a grid × grid sampling
- * of φ, θ, as errorSurface) crosses `level`, scanned every 15° (for small r it first falls, then rises).
- * Null when the scan sees no crossing.
- */
+/** The paper's last section: the smallest [L,E] where the standard deviation of Figure 5's surface crosses `level`. */
 export function leWhereStdReaches(
   level: number,
   r: number,
@@ -38,6 +31,9 @@ export function leWhereStdReaches(
   cutoff = false,
   grid = 181,
 ): number | null {
+  // The paper: "standard deviations … less than 10 for exponents of 40 and [L,E] less than 120°". The
+  // surface is a grid × grid sampling of φ, θ, as errorSurface; scanned every 15° (for small r it first
+  // falls, then rises). Null when the scan sees no crossing.
   finite('level', level);
   exponent('r', r);
   exponent('f', f);

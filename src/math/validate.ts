@@ -42,10 +42,9 @@ export function blinnExponentOf(r: number, f: number): number {
   return exponent('f·r', r * f);
 }
 
-/**
- * The largest r and f·r the quadratures (and the finite-distance search) accept: their nodes are dot
- * products, whose rounding (2ε) becomes a relative error of about 2ε·exponent in a power.
- */
+// Their nodes are dot products, whose rounding (2ε) becomes a relative error of about 2ε·exponent in a
+// power.
+/** The largest r and f·r the quadratures and the finite-distance search accept. */
 export const MAX_SAMPLED_EXPONENT = 1e8;
 
 /** Checks r and f·r against MAX_SAMPLED_EXPONENT (a RangeError naming r or f·r); returns f·r. */
@@ -55,11 +54,9 @@ export function sampledExponents(r: number, f: number): number {
   return inRange('f·r', r * f, 0, MAX_SAMPLED_EXPONENT);
 }
 
-/**
- * out = v/|v|, for vectors given unnormalised (the paper writes [-1,1,0] for its unit vector).
- * Throws a RangeError for a zero or non-finite vector, whose direction is undefined.
- */
+/** out = v/|v|, for vectors given unnormalised (the paper writes [-1,1,0] for its unit vector). */
 export function unit(out: Vec3, name: string, v: ReadonlyVec3): Vec3 {
+  // Throws a RangeError for a zero or non-finite vector, whose direction is undefined.
   const len = length(v);
   if (!Number.isFinite(len) || len === 0) {
     throw new RangeError(`${name} must be a non-zero finite vector, got [${v.join(', ')}]`);

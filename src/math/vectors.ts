@@ -51,19 +51,15 @@ export function reDot(L: ReadonlyVec3, N: ReadonlyVec3, E: ReadonlyVec3): number
   return clampUnit(2 * dot(E, N) * dot(L, N) - dot(L, E));
 }
 
-/**
- * N·H computed as (N·L + N·E)/√(2 + 2L·E) (section "Motivations"), the root taken as |L + E| (see above);
- * throws a RangeError when L = −E.
- */
+/** N·H computed as (N·L + N·E)/√(2 + 2L·E) (section "Motivations"), the root taken as |L + E|. */
 export function nhDot(L: ReadonlyVec3, N: ReadonlyVec3, E: ReadonlyVec3): number {
+  // Throws a RangeError when L = −E.
   return clampUnit((dot(N, L) + dot(N, E)) / Math.sqrt(halfLengthSquared(L, E)));
 }
 
-/**
- * E·H = √((1 + L·E)/2) = cos β, β = [L,E]/2 (Figure 1): the same for every normal, from L·E alone; 0 at
- * L = −E (the limit of any H there).
- */
+/** E·H = √((1 + L·E)/2) = cos β, β = [L,E]/2 (Figure 1): the same for every normal, 0 at L = −E. */
 export function ehDot(L: ReadonlyVec3, E: ReadonlyVec3): number {
+  // It depends on L·E alone; 0 at L = −E is the limit of any H there.
   return Math.sqrt(Math.min(1, Math.max(0, (1 + dot(L, E)) / 2)));
 }
 

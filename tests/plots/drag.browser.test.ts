@@ -61,7 +61,9 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
       pos += 2;
       slider.value = String(pos);
       slider.dispatchEvent(new Event('input', { bubbles: true }));
-      if (k < 39) await new Promise((res) => setTimeout(res, 16));
+      // Two inputs a frame, as a quick drag gives: the second always finds the first's draw under way,
+      // however late a loaded machine runs the timer, so the runner knows it for a drag.
+      if (k % 2 === 1 && k < 39) await new Promise((res) => setTimeout(res, 16));
     }
     // Figure 5 waits for the control to settle, so the final draw comes after this.
     const r = Number(box.value);

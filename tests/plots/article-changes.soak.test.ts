@@ -1,12 +1,16 @@
 /**
- * Figure 5 and the tables soaked: 200 control changes on the article leave the canvases and the JS heap
- * flat, and draw fewer times than they change (npm run test:soak). No console errors.
+ * Figure 5 and the tables soaked: 800 control changes on the article leave the canvases as they were and
+ * the JS heap flat from the 400th change to the 800th, and draw fewer times than they change (npm run
+ * test:soak). No console errors.
  */
 import { describe, expect, inject } from 'vitest';
 import { it } from '../support/page.ts';
 
 describe('on the article', () => {
-  it('200 control changes leave the canvases and the JS heap flat', async ({ page }) => {
+  // 800 changes took 11 minutes on a loaded 2-core machine, more than the soak project's 10 for a test.
+  it('800 control changes leave the canvases as they were and the JS heap flat after the 400th', async ({
+    page,
+  }) => {
     // Only this issue's figures, so that the numbers are Figure 5's (the spheres have their own tests).
     await page.route(
       (url) => url.pathname.endsWith('/index.html'),
@@ -23,7 +27,9 @@ describe('on the article', () => {
     await page.locator('[data-figure="surface"]').scrollIntoViewIfNeeded();
     await page.waitForSelector('.figure5[data-revision]', { timeout: 60_000 });
     const cdp = await page.context().newCDPSession(page);
+    /** The used JS heap after forced collections (a second one frees what the first one's finalizers let go). */
     const heap = async () => {
+      await cdp.send('HeapProfiler.collectGarbage');
       await cdp.send('HeapProfiler.collectGarbage');
       return (await cdp.send('Runtime.getHeapUsage')).usedSize;
     };
@@ -76,17 +82,22 @@ describe('on the article', () => {
     await changes(12, 40);
     await changes(12, 140);
     const canvases = await page.locator('canvas').count();
-    const before = await heap();
-    const draws = await changes(200);
-    const after = await heap();
+    // Changes 0–399 and 400–799 make the same settings in the same order and leave the same view, cut-off
+    // and numbers, so the 400th and the 800th change leave the same state: the heap is measured twice in
+    // it. What still grows is the engine's (compiled code, boxed numbers of the current surface: no string,
+    // listener, element or trace is kept per change): measured 15.10, 15.57, 15.83, 16.15, 16.38 MB at
+    // changes 0, 200, 400, 600 and 800 (+3.5 % from the 400th to the 800th; the whole article 23.80 to
+    // 24.35 MB, +2.3 %). One 181 × 181 surface kept per change would be 100 MB by the 800th.
+    const draws = await changes(400);
+    const at400 = await heap();
+    await changes(400, 400);
+    const at800 = await heap();
     expect(canvases).toBeGreaterThan(0);
     // Figure 5 waits for the controls to settle (settlePacing), so it draws far fewer times than they change.
     expect(draws).toBeGreaterThanOrEqual(1);
-    expect(draws).toBeLessThan(200);
+    expect(draws).toBeLessThan(400);
     expect(await page.locator('canvas').count()).toBe(canvases);
-    // Plotly's caches (of tick labels, for one) still grow a little at first, then level off: measured
-    // +2.7, +0.8, +0.2 MB over three runs of 200 changes. A leak of the 181 × 181 arrays would be far more.
-    expect(after - before).toBeLessThan(4 * 2 ** 20);
+    expect(at800 / at400).toBeLessThan(1.05);
     expect(await page.locator('.figure5 .figure-message, .table-figure .figure-message').count()).toBe(0);
-  });
+  }, 1_500_000);
 });

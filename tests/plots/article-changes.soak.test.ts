@@ -84,10 +84,11 @@ describe('on the article', () => {
     const canvases = await page.locator('canvas').count();
     // Changes 0–399 and 400–799 make the same settings in the same order and leave the same view, cut-off
     // and numbers, so the 400th and the 800th change leave the same state: the heap is measured twice in
-    // it. What still grows is the engine's (compiled code, boxed numbers of the current surface: no string,
-    // listener, element or trace is kept per change): measured 15.10, 15.57, 15.83, 16.15, 16.38 MB at
-    // changes 0, 200, 400, 600 and 800 (+3.5 % from the 400th to the 800th; the whole article 23.80 to
-    // 24.35 MB, +2.3 %). One 181 × 181 surface kept per change would be 100 MB by the 800th.
+    // it. What still grows is the engine's: heap snapshots at the two differ by 0.47 MB, 0.4 MB of it code
+    // compiled for functions that already ran (no string, listener, element, trace or cache entry is kept
+    // per change). Measured 15.10, 15.57, 15.83, 16.15, 16.38 MB at changes 0, 200, 400, 600 and 800
+    // (+3.5 % from the 400th to the 800th; +3.0 % in another run; the whole article 23.80 to 24.35 MB,
+    // +2.3 %). One 181 × 181 surface kept per change would be 100 MB by the 800th.
     const draws = await changes(400);
     const at400 = await heap();
     await changes(400, 400);
@@ -97,7 +98,11 @@ describe('on the article', () => {
     expect(draws).toBeGreaterThanOrEqual(1);
     expect(draws).toBeLessThan(400);
     expect(await page.locator('canvas').count()).toBe(canvases);
-    expect(at800 / at400).toBeLessThan(1.05);
+    const mb = (bytes: number) => (bytes / 2 ** 20).toFixed(2);
+    expect(
+      at800 / at400,
+      `heap ${mb(at400)} MB at the 400th change, ${mb(at800)} MB at the 800th`,
+    ).toBeLessThan(1.05);
     expect(await page.locator('.figure5 .figure-message, .table-figure .figure-message').count()).toBe(0);
   }, 1_500_000);
 });

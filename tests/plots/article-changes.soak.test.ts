@@ -99,6 +99,10 @@ describe('on the article', () => {
     expect(draws).toBeLessThan(400);
     expect(await page.locator('canvas').count()).toBe(canvases);
     const mb = (bytes: number) => (bytes / 2 ** 20).toFixed(2);
+    // The measure, printed by every run (npm run test:soak), not only a failing one.
+    console.log(
+      `soak: heap ${mb(at400)} MB after 400 changes, ${mb(at800)} MB after 800 (${((at800 / at400 - 1) * 100).toFixed(1)} %); ${draws} Figure 5 draws in the first 400`,
+    );
     expect(
       at800 / at400,
       `heap ${mb(at400)} MB at the 400th change, ${mb(at800)} MB at the 800th`,

@@ -11,6 +11,7 @@ import { rasteriseNormals, shadeNormals, type NormalImage } from './cpu-mesh.ts'
 import { drawSphere, specularColour, type CpuModel } from './cpu-sphere.ts';
 import { cellLighting, GRID_CELLS, GRID_LE } from './grid-cells.ts';
 import { createGridFrame } from './grid-frame.ts';
+import { arrangeLab } from './lab-arrange.ts';
 import { createLabLayout } from './lab-layout.ts';
 import { errorLegend } from './legend.ts';
 import { exactSphereLighting, eyeDistance, sphereLighting } from './lighting.ts';
@@ -119,12 +120,18 @@ export const mountLabWithoutWebGL: MountFigure = (root, store) => {
     () => {
       const s: Readonly<State> = store.get();
       const cell = Math.max(96, Math.min(200, Math.floor((root.clientWidth || 600) / 3)));
-      sizeCanvas(canvas, 3 * cell, cell);
-      layout.element.style.setProperty('--lab-cell', `${cell}px`);
+      panels.forEach((p, k) => ((layout.heads[k] as HTMLElement).textContent = panelTitle(p, s)));
+      const grid = arrangeLab('row', cell, layout.titleHeight(cell));
+      layout.place(grid);
+      sizeCanvas(canvas, grid.width, grid.height);
+      ctx.clearRect(0, 0, grid.width, grid.height);
+      ctx.fillStyle = '#000';
       const light = sphereLighting(s);
       panels.forEach((p, k) => {
-        (layout.heads[k] as HTMLElement).textContent = panelTitle(p, s);
-        putSphere(ctx, k * cell, 0, cell, light, p as CpuModel, eyeDistance(s));
+        const { x, y, width, height } = grid.cells[k as 0 | 1 | 2];
+        ctx.fillRect(x, y, width, height);
+        const sphere = grid.spheres[k as 0 | 1 | 2];
+        putSphere(ctx, sphere.x, sphere.y, sphere.width, light, p as CpuModel, eyeDistance(s));
       });
     },
     root,

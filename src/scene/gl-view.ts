@@ -30,13 +30,15 @@ export interface GlViewOptions {
   draw(renderer: WebGLRenderer): void;
   resources: { geometries: BufferGeometry[]; materials: Material[] };
   preserveDrawingBuffer?: boolean;
+  /** Cleared to transparent rather than black (the figure paints its own black where it draws). */
+  transparent?: boolean;
   /** Extra members for the test hook. */
   debug?: Record<string, unknown>;
 }
 
 /** Creates the canvas's renderer (throws when there is no WebGL 2) and the view around `draw`. */
 export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlView {
-  const renderer = createRenderer(canvas, o.preserveDrawingBuffer);
+  const renderer = createRenderer(canvas, o.preserveDrawingBuffer, o.transparent);
   let frames = 0,
     disposed = false;
   const cleanups: (() => void)[] = [];

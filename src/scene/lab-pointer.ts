@@ -5,6 +5,7 @@
 import { acosDeg, DEG, vec3 } from '../math/index.ts';
 import { PARAMS } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
+import { viewportIn, type LabGrid } from './lab-arrange.ts';
 import { eyeDistance } from './lighting.ts';
 import { sphereHit, type SphereHit } from './sphere-hit.ts';
 
@@ -14,16 +15,19 @@ function stepped(name: 'le' | 'az', v: number): number {
   return Math.min(max, Math.max(min, Math.round(v / step) * step));
 }
 
-/** The sphere point under a pointer event over the three-sphere canvas, with its viewport position. */
-function pick(canvas: HTMLCanvasElement, e: PointerEvent, eyeDist: number) {
+/** The sphere point under a pointer event over the lab's canvas laid out as `grid`, with its viewport position. */
+function pick(canvas: HTMLCanvasElement, grid: LabGrid | null, e: PointerEvent, eyeDist: number) {
   const rect = canvas.getBoundingClientRect();
-  const w = rect.width / 3;
-  if (w <= 0) return null;
-  const px = e.clientX - rect.left,
-    k = Math.min(2, Math.max(0, Math.floor(px / w)));
-  const p: [number, number] = [((px - k * w) / w) * 2 - 1, 1 - ((e.clientY - rect.top) / rect.height) * 2];
-  const hit = sphereHit(p[0], p[1], eyeDist);
-  return hit ? { hit, p } : null;
+  if (!grid || rect.width <= 0 || rect.height <= 0) return null;
+  // CSS px of the grid (an embed may scale the whole figure).
+  const px = ((e.clientX - rect.left) / rect.width) * grid.width,
+    py = ((e.clientY - rect.top) / rect.height) * grid.height;
+  for (const box of grid.spheres) {
+    const p = viewportIn(box, px, py);
+    const hit = Math.abs(p[0]) <= 1 && Math.abs(p[1]) <= 1 ? sphereHit(p[0], p[1], eyeDist) : null;
+    if (hit) return { hit, p };
+  }
+  return null;
 }
 
 /** The light's [L,E] and azimuth that put the highlight's peak at `hit`: L = M, the eye reflected about N. */
@@ -39,18 +43,23 @@ export interface LabPointer {
   leave(): void;
 }
 
-/** Binds hovering and dragging on `canvas`: drags move the store's light. */
-export function bindLabPointer(canvas: HTMLCanvasElement, store: Store, on: LabPointer): void {
+/** Binds hovering and dragging on `canvas`, laid out as `grid()`: drags move the store's light. */
+export function bindLabPointer(
+  canvas: HTMLCanvasElement,
+  store: Store,
+  grid: () => LabGrid | null,
+  on: LabPointer,
+): void {
   let dragging = false;
   const hover = (e: PointerEvent) => {
-    const found = pick(canvas, e, eyeDistance(store.get()));
+    const found = pick(canvas, grid(), e, eyeDistance(store.get()));
     if (!found) return on.leave();
     if (dragging) store.set(lightFor(found.hit, store.get().az));
     on.hover(found.hit, found.p);
   };
   canvas.addEventListener('pointermove', hover);
   canvas.addEventListener('pointerdown', (e) => {
-    if (!pick(canvas, e, eyeDistance(store.get()))) return;
+    if (!pick(canvas, grid(), e, eyeDistance(store.get()))) return;
     dragging = true;
     canvas.setPointerCapture(e.pointerId);
     hover(e);

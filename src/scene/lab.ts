@@ -13,6 +13,7 @@ import { setModel, setSpecular, type Model } from '../shaders/specular-uniforms.
 import { onHover, setHover, type HoverNormal } from '../ui/hover.ts';
 import { createGlView, type GlView } from './gl-view.ts';
 import { createReadout, labValues, readoutRows } from './lab-readout.ts';
+import { arrangeLab, bestArrangement, cellSide, type LabArrangement, type LabGrid } from './lab-arrange.ts';
 import { createLabLayout, type LabLayout } from './lab-layout.ts';
 import { bindLabPointer } from './lab-pointer.ts';
 import { errorLegend } from './legend.ts';
@@ -49,7 +50,7 @@ class LabSpheres {
   readonly camera = new Camera();
   panels: readonly Panel[];
   phong: PhongPanel | null = null;
-  cell = 0;
+  grid: LabGrid | null = null;
 
   constructor(public lobe: Lobe) {
     this.panels = LOBE_PANELS[lobe];
@@ -59,12 +60,20 @@ class LabSpheres {
     this.scene = new Scene().add(this.mesh);
   }
 
-  /** Draws the three spheres side by side, one viewport each. */
+  /** Draws the three spheres where the grid puts them: each cell black, its sphere in its own viewport. */
   draw(renderer: WebGLRenderer): void {
-    const c = this.cell;
+    const grid = this.grid;
+    if (!grid) return;
+    // three.js counts viewports from the canvas' bottom left, the grid from its top left.
+    const up = (b: { x: number; y: number; width: number; height: number }) =>
+      [b.x, grid.height - b.y - b.height, b.width, b.height] as const;
     for (const k of SLOTS) {
-      renderer.setViewport(k * c, 0, c, c);
-      renderer.setScissor(k * c, 0, c, c);
+      renderer.setScissor(...up(grid.cells[k]));
+      renderer.setClearAlpha(1);
+      renderer.clear();
+      renderer.setClearAlpha(0);
+      renderer.setViewport(...up(grid.spheres[k]));
+      renderer.setScissor(...up(grid.spheres[k]));
       if (this.panels[k] === 'meshPhong' && this.phong) this.phong.draw(renderer);
       else {
         this.mesh.material = this.materials[k] as (typeof this.materials)[number];
@@ -136,24 +145,56 @@ function labText(layout: LabLayout, spheres: LabSpheres) {
   };
 }
 
-/** Sizes the lab to `root` (three cells in a row, at most MAX_WIDTH wide and fitting the window's height). */
-function fitLab(root: HTMLElement, view: GlView, spheres: LabSpheres, layout: LabLayout): () => void {
+/** Room for what lies under or beside the spheres (caption, readout, settings, legend), and 8 px of air. */
+const AIR = 8;
+
+/**
+ * The room the lab has for its spheres in `root`: its content width, and in an embed's frame (fit.ts) also a
+ * height, the frame's in the units `root` is laid out in (it may be scaled to fit). In a frame wider than
+ * tall the readout, settings and legend go beside the spheres (class lab-beside), else under them.
+ */
+function roomIn(root: HTMLElement, layout: LabLayout): { w: number; h: number; framed: boolean } {
+  // The content box: an embed pads the figure's root (pad=).
+  const cs = getComputedStyle(root);
+  const w = root.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) || MAX_WIDTH;
+  const frame = root.closest('.fit')?.querySelector<HTMLElement>(':scope > .fit-stage');
+  const { element, caption, below } = layout;
+  if (!frame?.clientWidth) return { w, h: innerHeight - 90, framed: false };
+  const height = (frame.clientHeight * root.offsetWidth) / frame.clientWidth;
+  const inner = height - parseFloat(cs.paddingTop) - parseFloat(cs.paddingBottom);
+  const beside = getComputedStyle(below).display !== 'none' && w > 1.1 * inner;
+  element.classList.toggle('lab-beside', beside);
+  const stage = element.querySelector<HTMLElement>('.lab-stage');
+  if (!beside)
+    return { w, h: inner - (element.offsetHeight - (stage?.offsetHeight ?? 0)) - AIR, framed: true };
+  const under = caption.hidden ? 0 : caption.offsetHeight + AIR;
+  return { w: w - below.offsetWidth - 2 * AIR, h: inner - under - AIR, framed: true };
+}
+
+/**
+ * Sizes the lab to `root`: in an embed's frame, the arrangement (row, triangle or column) with the largest
+ * spheres the frame holds; in the article, a row at most MAX_WIDTH wide that fits the window's height.
+ */
+function fitLab(root: HTMLElement, view: GlView, spheres: LabSpheres, layout: LabLayout) {
   const resize = () => {
-    // The content box's width: an embed pads the figure's root (pad=).
-    const cs = getComputedStyle(root);
-    const inner = root.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight);
-    const width = Math.min(inner || MAX_WIDTH, MAX_WIDTH, 3 * (innerHeight - 110));
-    const next = Math.max(60, Math.floor(width / 3));
-    if (next === spheres.cell) return;
-    spheres.cell = next;
-    view.renderer.setSize(3 * next, next);
-    layout.element.style.setProperty('--lab-cell', `${next}px`);
+    const { w, h, framed } = roomIn(root, layout);
+    const choices: readonly LabArrangement[] = framed ? ['row', 'triangle', 'column'] : ['row'];
+    let title = layout.titleHeight(Math.floor(Math.min(w, MAX_WIDTH) / 3));
+    const a = bestArrangement(choices, Math.min(w, MAX_WIDTH), h, title, spheres.grid?.arrangement);
+    const side = (t: number) => Math.max(60, cellSide(a, Math.min(w, MAX_WIDTH), h, t));
+    title = layout.titleHeight(side(title));
+    const grid = arrangeLab(a, side(title), title);
+    const old = spheres.grid;
+    layout.place(grid);
+    if (old && JSON.stringify(old) === JSON.stringify(grid)) return;
+    spheres.grid = grid;
+    view.renderer.setSize(grid.width, grid.height);
     view.request();
   };
   const resizer = new ResizeObserver(resize);
   resizer.observe(root);
   resize();
-  return () => resizer.disconnect();
+  return { refit: resize, stop: () => resizer.disconnect() };
 }
 
 /** Marks a normal hovered on the error surface, in the frame of the light seen from the centre. */
@@ -178,6 +219,7 @@ export const mountLab: MountFigure = (root, store) => {
     store,
     resources: { geometries: [spheres.geometry], materials: spheres.materials },
     draw: (renderer) => spheres.draw(renderer),
+    transparent: true,
     debug: {
       /** Draws now, so a test can read the drawing buffer in the same task. */
       draw: () => view.draw(),
@@ -187,7 +229,7 @@ export const mountLab: MountFigure = (root, store) => {
   });
   const layout = createLabLayout(root, canvas, store, { interactive: true });
   const text = labText(layout, spheres);
-  bindLabPointer(canvas, store, {
+  bindLabPointer(canvas, store, () => spheres.grid, {
     hover(hit, p) {
       text.hover(hit);
       layout.mark(p);
@@ -199,10 +241,10 @@ export const mountLab: MountFigure = (root, store) => {
     },
   });
   const offHover = markSurfaceHover(layout, store);
-  const unfit = fitLab(root, view, spheres, layout);
+  const fit = fitLab(root, view, spheres, layout);
   view.onDispose(() => {
     spheres.phong?.dispose();
-    unfit();
+    fit.stop();
     offHover();
     layout.dispose();
   });
@@ -213,6 +255,8 @@ export const mountLab: MountFigure = (root, store) => {
     }
     spheres.apply(s);
     text.show(s);
+    // The titles' text may wrap to another number of lines.
+    fit.refit();
   };
   spheres.setLobe(spheres.lobe);
   text.setLobe();

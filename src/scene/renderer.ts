@@ -5,11 +5,18 @@
 import { LinearSRGBColorSpace, NoToneMapping, WebGLRenderer } from 'three';
 import { NO_WEBGL } from '../ui/webgl.ts';
 
-/** A renderer on `canvas`; throws an Error with NO_WEBGL (and logs nothing) when WebGL 2 is unavailable. */
-export function createRenderer(canvas: HTMLCanvasElement, preserveDrawingBuffer = false): WebGLRenderer {
+/**
+ * A renderer on `canvas`; throws an Error with NO_WEBGL (and logs nothing) when WebGL 2 is unavailable.
+ * A `transparent` one clears to transparent black (the page shows through where nothing is drawn).
+ */
+export function createRenderer(
+  canvas: HTMLCanvasElement,
+  preserveDrawingBuffer = false,
+  transparent = false,
+): WebGLRenderer {
   // Asked for here rather than by three.js, which logs a console error before throwing.
   const gl = canvas.getContext('webgl2', {
-    alpha: false,
+    alpha: transparent,
     antialias: false,
     depth: true,
     stencil: false,
@@ -21,7 +28,7 @@ export function createRenderer(canvas: HTMLCanvasElement, preserveDrawingBuffer 
   renderer.outputColorSpace = LinearSRGBColorSpace;
   renderer.toneMapping = NoToneMapping;
   renderer.setPixelRatio(window.devicePixelRatio || 1);
-  renderer.setClearColor(0x000000, 1);
+  renderer.setClearColor(0x000000, transparent ? 0 : 1);
   // One clear per frame (beginFrame), not one per viewport: software WebGL pays for every clear.
   renderer.autoClear = false;
   return renderer;

@@ -225,6 +225,8 @@ export const mountLab: MountFigure = (root, store) => {
       draw: () => view.draw(),
       /** How many shader programs the renderer holds. */
       programs: () => view.renderer.info.programs?.length ?? 0,
+      /** Where the spheres are on the canvas (lab-arrange.ts). */
+      grid: () => spheres.grid,
     },
   });
   const layout = createLabLayout(root, canvas, store, { interactive: true });

@@ -22,14 +22,11 @@ const SIZES = [
  * 1600×1200 one; the identity explorer's terms scroll inside their box in a 240×180 frame.
  */
 const NOT_YET = new Set([
-  '240×180 lab: cover',
   '240×180 grid: cover',
   '240×180 quadrics: cover',
   '240×180 identity: text',
-  '640×480 lab: cover',
   '640×480 grid: cover',
   '640×480 quadrics: cover',
-  '1600×1200 lab: cover',
   '1600×1200 quadrics: cover',
   '1600×1200 table1: cover',
   '1600×1200 table2: cover',

@@ -78,48 +78,80 @@ async function shown(page: Page, q: string): Promise<{ png: string; text: string
   };
 }
 
-describe('the figure registry', () => {
-  // Known failure, not yet understood (kept visible here and in the open embed issue): embedded, the lab's
-  // pixels differ between the plain load and the load with every unlisted parameter changed (its text and
-  // text alternative agree). Until that is found, the lab is walked only by the other checks below.
-  const KNOWN_FAILING: readonly string[] = ['lab'];
-  it.each(FIGURE_NAMES.filter((f) => !KNOWN_FAILING.includes(f)))(
-    'fig=%s follows exactly the parameters its row lists',
-    async (fig) => {
-      const row = figureRow(fig);
-      const page = await browser().context.newPage();
-      await page.setViewportSize(row.frame);
-      const errors = collectErrors(page);
-      try {
-        // One load per distinct query: the "before" of most parameters is the same context.
-        const seen = new Map<string, Awaited<ReturnType<typeof shown>>>();
-        const look = async (settings: Partial<Record<ParamName, string>>) => {
-          const q = query(fig, settings);
-          const got = seen.get(q) ?? (await shown(page, q));
-          seen.set(q, got);
-          return got;
-        };
-        const plain = await look({});
-        expect(plain.label.startsWith(row.title)).toBe(true);
-        // Every parameter the row does not list, changed at once: nothing changes.
-        const others = Object.fromEntries(
-          FOLLOWABLE.filter((n) => !row.follows.includes(n)).map((n) => [n, CHANGED[n]]),
-        );
-        expect(await look(others)).toEqual(plain);
-        // Each parameter the row lists, changed alone (in a context where it matters): the drawing or its text changes.
-        for (const name of row.follows) {
-          const context = Object.fromEntries(Object.entries(CONTEXT).filter(([n]) => n !== name));
-          const before = await look(context);
-          const after = await look({ ...context, [name]: CHANGED[name] });
-          const changed = after.png !== before.png || after.text !== before.text;
-          expect(changed, `fig=${fig}: changing ${name} changes nothing`).toBe(true);
-        }
-        expect(errors).toEqual([]);
-      } finally {
-        await page.close();
+/** Levels a channel may differ by, and the share of pixels that may differ at all, in the same picture. */
+const RASTER_NOISE = { levels: 8, share: 0.001 };
+
+/**
+ * Whether two screenshots show the same picture: the same size, and at most raster noise apart. A figure
+ * scaled to its frame (fit.ts) lies in a layer that Chromium may rasterise at one scale or another from one
+ * load to the next (two loads of the same query differ by a level or two on a few antialiased pixels, as
+ * measured on the lab's slider); a parameter a figure follows changes far more.
+ */
+async function samePicture(page: Page, a: string, b: string): Promise<boolean> {
+  if (a === b) return true;
+  return page.evaluate(
+    async ([a, b, noise]) => {
+      const decode = async (png: string) => {
+        const bitmap = await createImageBitmap(await (await fetch(`data:image/png;base64,${png}`)).blob());
+        const ctx = new OffscreenCanvas(bitmap.width, bitmap.height).getContext('2d')!;
+        ctx.drawImage(bitmap, 0, 0);
+        return ctx.getImageData(0, 0, bitmap.width, bitmap.height);
+      };
+      const [pa, pb] = await Promise.all([decode(a), decode(b)]);
+      if (pa.width !== pb.width || pa.height !== pb.height) return false;
+      let differing = 0;
+      for (let i = 0; i < pa.data.length; i += 4) {
+        let d = 0;
+        for (let c = 0; c < 4; c++) d = Math.max(d, Math.abs(pa.data[i + c]! - pb.data[i + c]!));
+        if (d > noise.levels) return false;
+        if (d > 0) differing++;
       }
+      return differing <= noise.share * pa.width * pa.height;
     },
+    [a, b, RASTER_NOISE] as const,
   );
+}
+
+describe('the figure registry', () => {
+  it.each(FIGURE_NAMES)('fig=%s follows exactly the parameters its row lists', async (fig) => {
+    const row = figureRow(fig);
+    const page = await browser().context.newPage();
+    await page.setViewportSize(row.frame);
+    const errors = collectErrors(page);
+    try {
+      // One load per distinct query: the "before" of most parameters is the same context.
+      const seen = new Map<string, Awaited<ReturnType<typeof shown>>>();
+      const look = async (settings: Partial<Record<ParamName, string>>) => {
+        const q = query(fig, settings);
+        const got = seen.get(q) ?? (await shown(page, q));
+        seen.set(q, got);
+        return got;
+      };
+      const plain = await look({});
+      expect(plain.label.startsWith(row.title)).toBe(true);
+      // Every parameter the row does not list, changed at once: nothing changes.
+      const others = Object.fromEntries(
+        FOLLOWABLE.filter((n) => !row.follows.includes(n)).map((n) => [n, CHANGED[n]]),
+      );
+      const unlisted = await look(others);
+      expect({ ...unlisted, png: '' }).toEqual({ ...plain, png: '' });
+      expect(
+        await samePicture(page, unlisted.png, plain.png),
+        `fig=${fig}: unlisted parameters change its pixels`,
+      ).toBe(true);
+      // Each parameter the row lists, changed alone (in a context where it matters): the drawing or its text changes.
+      for (const name of row.follows) {
+        const context = Object.fromEntries(Object.entries(CONTEXT).filter(([n]) => n !== name));
+        const before = await look(context);
+        const after = await look({ ...context, [name]: CHANGED[name] });
+        const changed = after.text !== before.text || !(await samePicture(page, after.png, before.png));
+        expect(changed, `fig=${fig}: changing ${name} changes nothing`).toBe(true);
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
 
   it("the article's embedding guide shows each row's title, frame and parameters", async () => {
     const page = await browser().context.newPage();

@@ -19,6 +19,7 @@ import {
 } from '../../src/math/index.ts';
 import { divergingColour } from '../../src/shaders/colormap.ts';
 import { lightDirection } from '../../src/scene/lighting.ts';
+import type { LabBox, LabGrid } from '../../src/scene/lab-arrange.ts';
 import { sphereHit } from '../../src/scene/sphere-hit.ts';
 import { openFigure } from '../support/browser.ts';
 import { it } from '../support/page.ts';
@@ -33,11 +34,18 @@ interface LabHook {
   dispose(): void;
   draw(): void;
   programs(): number;
+  grid(): LabGrid | null;
 }
 
+/** The lab's pixels and where its spheres are in them (CSS px, which are pixels here: the tests' DPR is 1). */
+type LabPixels = Pixels & { spheres: LabBox[] };
+
 /** Draws the lab and reads its canvas in the same task (the lab does not preserve its drawing buffer). */
-function readLab(page: Page): Promise<Pixels> {
-  return readCanvas(page, '.lab-canvas', 'lab');
+async function readLab(page: Page): Promise<LabPixels> {
+  const px = await readCanvas(page, '.lab-canvas', 'lab');
+  const grid = await page.evaluate(() => (window.__renhDebug?.lab as unknown as LabHook).grid());
+  if (!grid) throw new Error('the lab is not laid out');
+  return { ...px, spheres: grid.spheres };
 }
 
 /** Sets the state through the hook and waits for the store's frame and the lab's redraw. */
@@ -98,13 +106,14 @@ function pointAt(s: Scene, i: number, j: number, cell: number) {
  * three.js ends a pixel sooner than the exact one.
  */
 function compare(
-  px: Pixels,
+  px: LabPixels,
   k: number,
   s: Scene,
   want: (p: NonNullable<ReturnType<typeof pointAt>>) => number[],
   tol: number,
 ) {
-  const cell = px.height;
+  const box = px.spheres[k] as LabBox;
+  const cell = box.width;
   let inside = 0,
     good = 0,
     worst = 0;
@@ -113,7 +122,7 @@ function compare(
       const p = pointAt(s, i, j, cell);
       if (!p) continue;
       inside++;
-      const at = 4 * (j * px.width + k * cell + i);
+      const at = 4 * ((box.y + j) * px.width + box.x + i);
       const d = Math.max(...want(p).map((v, c) => Math.abs((px.data[at + c] as number) - v)));
       if (d <= tol) good++;
       if (vec3.dot(p.N, p.E) >= 0.1) worst = Math.max(worst, d);
@@ -274,9 +283,10 @@ describe('the lab’s lobes', () => {
     };
     for (const [lobe, rows] of Object.entries(want)) {
       await setLab(page, { lobe });
-      const box = await page.locator('.lab-canvas').boundingBox();
-      if (!box) throw new Error('no lab canvas');
-      await page.mouse.move(box.x + (0.25 / 3) * box.width, box.y + box.height / 2);
+      // Viewport point (−0.5, 0) of the first sphere: its outline rings it.
+      const box = await page.locator('.lab-outline').first().boundingBox();
+      if (!box) throw new Error('no lab outline');
+      await page.mouse.move(box.x + 0.25 * box.width, box.y + box.height / 2);
       const shown = await page.evaluate(() => {
         const out: Record<string, string> = {};
         for (const dt of document.querySelectorAll('.lab-readout dt'))

@@ -85,11 +85,12 @@ const RASTER_NOISE = { levels: 8, share: 0.001 };
  * Whether two screenshots show the same picture: the same size, and at most raster noise apart. A figure
  * scaled to its frame (fit.ts) lies in a layer that Chromium may rasterise at one scale or another from one
  * load to the next (two loads of the same query differ by a level or two on a few antialiased pixels, as
- * measured on the lab's slider); a parameter a figure follows changes far more.
+ * measured on the lab's slider); a parameter a figure follows changes far more. `blank` decodes them (a page
+ * with no content security policy, unlike the embed page, which fetches no data: URL).
  */
-async function samePicture(page: Page, a: string, b: string): Promise<boolean> {
+async function samePicture(blank: Page, a: string, b: string): Promise<boolean> {
   if (a === b) return true;
-  return page.evaluate(
+  return blank.evaluate(
     async ([a, b, noise]) => {
       const decode = async (png: string) => {
         const bitmap = await createImageBitmap(await (await fetch(`data:image/png;base64,${png}`)).blob());
@@ -118,6 +119,7 @@ describe('the figure registry', () => {
     const page = await browser().context.newPage();
     await page.setViewportSize(row.frame);
     const errors = collectErrors(page);
+    const blank = await browser().context.newPage();
     try {
       // One load per distinct query: the "before" of most parameters is the same context.
       const seen = new Map<string, Awaited<ReturnType<typeof shown>>>();
@@ -136,7 +138,7 @@ describe('the figure registry', () => {
       const unlisted = await look(others);
       expect({ ...unlisted, png: '' }).toEqual({ ...plain, png: '' });
       expect(
-        await samePicture(page, unlisted.png, plain.png),
+        await samePicture(blank, unlisted.png, plain.png),
         `fig=${fig}: unlisted parameters change its pixels`,
       ).toBe(true);
       // Each parameter the row lists, changed alone (in a context where it matters): the drawing or its text changes.
@@ -144,11 +146,12 @@ describe('the figure registry', () => {
         const context = Object.fromEntries(Object.entries(CONTEXT).filter(([n]) => n !== name));
         const before = await look(context);
         const after = await look({ ...context, [name]: CHANGED[name] });
-        const changed = after.text !== before.text || !(await samePicture(page, after.png, before.png));
+        const changed = after.text !== before.text || !(await samePicture(blank, after.png, before.png));
         expect(changed, `fig=${fig}: changing ${name} changes nothing`).toBe(true);
       }
       expect(errors).toEqual([]);
     } finally {
+      await blank.close();
       await page.close();
     }
   });

@@ -66,11 +66,7 @@ export function cellSide(a: LabArrangement, w: number, h: number, title: number)
   return Math.floor(Math.min(w / cols, (h - rows * title) / rows));
 }
 
-/**
- * The arrangement among `choices` with the largest cells in a w × h box (the first of equals); the `current`
- * one stays unless another's cells are 5 % larger, so that a layout whose room depends on its arrangement
- * (the text under the spheres wraps) settles rather than flips back and forth.
- */
+/** The arrangement among `choices` with the largest cells in a w × h box, keeping `current` unless another's are 5 % larger. */
 export function bestArrangement(
   choices: readonly LabArrangement[],
   w: number,
@@ -78,6 +74,8 @@ export function bestArrangement(
   title: number,
   current?: LabArrangement,
 ): LabArrangement {
+  // The first of equals wins; `current` is kept so that a layout whose room depends on its arrangement (the
+  // text under the spheres wraps) settles rather than flips back and forth.
   let best = choices[0] ?? 'row';
   for (const a of choices) if (cellSide(a, w, h, title) > cellSide(best, w, h, title)) best = a;
   const kept = current && choices.includes(current) ? current : best;

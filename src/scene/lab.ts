@@ -1,7 +1,8 @@
 /**
- * The sphere lab (figure "lab"): three exact spheres side by side, R.E | N.H | signed error (or, with the
+ * The sphere lab (figure "lab"): three exact spheres, R.E | N.H | signed error (or, with the
  * `lobe` setting, physically based lobes, one drawn by three.js's own MeshPhongMaterial), seen from +z as
- * in the paper. Its layout is lab-layout.ts, its pointer lab-pointer.ts; this file holds the drawing.
+ * in the paper, in a row or as an embed's frame suits (lab-arrange.ts). Its layout is lab-layout.ts, its
+ * pointer lab-pointer.ts; this file holds the drawing and the fitting.
  */
 import { Camera, Mesh, Scene, type WebGLRenderer } from 'three';
 import { fromPaperFrame, normalFromAngles } from '../math/index.ts';

@@ -5,15 +5,14 @@
 import { LinearSRGBColorSpace, NoToneMapping, WebGLRenderer } from 'three';
 import { NO_WEBGL } from '../ui/webgl.ts';
 
-/**
- * A renderer on `canvas`; throws an Error with NO_WEBGL (and logs nothing) when WebGL 2 is unavailable.
- * A `transparent` one clears to transparent black (the page shows through where nothing is drawn).
- */
+/** A renderer on `canvas` (transparent: cleared to transparent black); throws NO_WEBGL without WebGL 2. */
 export function createRenderer(
   canvas: HTMLCanvasElement,
   preserveDrawingBuffer = false,
   transparent = false,
 ): WebGLRenderer {
+  // Throws an Error with NO_WEBGL, and logs nothing, when WebGL 2 is unavailable; a transparent renderer
+  // lets the page show through where nothing is drawn.
   // Asked for here rather than by three.js, which logs a console error before throwing.
   const gl = canvas.getContext('webgl2', {
     alpha: transparent,

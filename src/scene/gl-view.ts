@@ -99,11 +99,7 @@ export function createGlView(canvas: HTMLCanvasElement, o: GlViewOptions): GlVie
   return view;
 }
 
-/**
- * The end of a resizable figure's mount (Figure 2, Figure 3): applies the state, sizes the canvas and draws
- * now; then redraws when `root` resizes (`resize` returns whether the size changed) or on an update, and
- * stops watching the size on dispose.
- */
+/** The end of a resizable figure's mount (Figures 2 and 3): draws now, then on a resize or an update. */
 export function runResizableView(
   view: GlView,
   root: HTMLElement,
@@ -111,6 +107,8 @@ export function runResizableView(
   apply: (s: Readonly<State>) => void,
   resize: () => boolean,
 ): Promise<FigureView> {
+  // It applies the state, sizes the canvas and draws; then redraws when `root` resizes (`resize` returns
+  // whether the size changed) or on an update, and stops watching the size on dispose.
   const resizer = new ResizeObserver(() => {
     if (resize()) view.request();
   });

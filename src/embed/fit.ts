@@ -9,6 +9,7 @@ import { figureRow } from '../figures/registry.ts';
 import type { State } from '../state/params.ts';
 import { PARAMS } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
+import { markFitted } from '../ui/fitted.ts';
 import { showMessage } from '../ui/message.ts';
 import './fit.css';
 
@@ -81,6 +82,7 @@ export function fitFigure(
   const s0: Readonly<State> = store.get();
   root.classList.add('fit', `fit-${s0.fig}`);
   root.classList.toggle('fit-outline', s0.outline);
+  markFitted(body);
   // The stage holds the body's place in the frame (above the notes); the body lies over it, scaled to fit.
   const stage = document.createElement('div');
   stage.className = 'fit-stage';

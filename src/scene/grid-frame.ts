@@ -4,6 +4,7 @@
  * the canvas side that fits the column and the window.
  */
 import type { Store } from '../state/store.ts';
+import { fittedBox } from '../ui/fitted.ts';
 import { GRID_LE, GRID_ROWS, PAPER_GRID_R } from './grid-cells.ts';
 
 const MAX_SIDE = 1400;
@@ -13,7 +14,10 @@ export interface GridFrame {
   element: HTMLElement;
   /** Labels the rows for exponent r and enables the button unless r is the paper's. */
   label(r: number): void;
-  /** The canvas side (CSS pixels, a multiple of 5) that fits `root`'s width and the window's height. */
+  /**
+   * The canvas side (CSS pixels, a multiple of 5) that fits `root`'s width and the window's height, or in
+   * a fitted box (an embed's frame) the box less the heads, the row labels and the button around it.
+   */
   fitSide(root: HTMLElement): number;
   /** Lays the heads and rows out for a canvas of `side` pixels. */
   setSide(side: number): void;
@@ -62,11 +66,12 @@ export function createGridFrame(canvas: HTMLCanvasElement, store: Store): GridFr
         `and 6.`;
     },
     fitSide(root) {
-      // As wide as the column allows and no taller than the window (less the heads and the button).
-      const avail = Math.min(
-        (root.clientWidth || MAX_SIDE) - (rows.offsetWidth || 100) - 8,
-        innerHeight - 90,
-      );
+      const box = fittedBox(root);
+      // As wide as the column allows and no taller than the window (less the heads and the button); in a
+      // fitted box, what the heads, the button and the gaps measure (the rows are the canvas's height).
+      const avail = box
+        ? Math.min(box.width - rows.offsetWidth - 8, box.height - (element.offsetHeight - rows.offsetHeight))
+        : Math.min((root.clientWidth || MAX_SIDE) - (rows.offsetWidth || 100) - 8, innerHeight - 90);
       return GRID_LE.length * Math.floor(Math.min(MAX_SIDE, Math.max(200, avail)) / 5);
     },
     setSide(side) {

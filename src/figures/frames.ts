@@ -28,7 +28,7 @@ export const FRAMES: Readonly<Record<FigureName, FigureFrames>> = {
   lab: { frame: { width: 640, height: 600 }, minFrame: { width: 640, height: 600 } },
   sphere: { frame: { width: 300, height: 300 }, minFrame: { width: 120, height: 120 } },
   grid: { frame: { width: 640, height: 540 }, minFrame: { width: 400, height: 340 } },
-  quadrics: { frame: { width: 640, height: 260 }, minFrame: { width: 400, height: 170 } },
+  quadrics: { frame: { width: 640, height: 260 }, minFrame: { width: 460, height: 200 } },
   normal: { frame: { width: 640, height: 560 }, minFrame: { width: 360, height: 340 } },
   surface: { frame: { width: 640, height: 480 }, minFrame: { width: 400, height: 300 }, relayouts: true },
   heatmap: { frame: { width: 640, height: 480 }, minFrame: { width: 320, height: 260 }, relayouts: true },

@@ -16,13 +16,12 @@ import { errorLegend } from './legend.ts';
 import { exactSphereLighting, eyeDistance, sphereLighting } from './lighting.ts';
 import { LOBE_PANELS, panelTitle } from './lobes.ts';
 import {
+  canvasCells,
+  cellOrigin,
   columnLighting,
-  columnX,
-  COLUMNS,
   createQuadricsFrame,
   EXPONENTS,
   MODELS,
-  SHAPES,
 } from './quadrics-frame.ts';
 import './scene.css';
 
@@ -186,10 +185,11 @@ export const mountQuadricsWithoutWebGL: MountFigure = async (root, store) => {
     element,
     () => {
       const s = store.get();
-      const cell = frame.fitCell(root);
+      const { layout, cell } = frame.fit(root);
       if (rasters?.cell !== cell)
         rasters = { cell, images: arrays.map((a) => rasteriseNormals(a.mesh, a.matrix, cell)) };
-      sizeCanvas(canvas, COLUMNS * cell, SHAPES.length * cell);
+      const { across, down } = canvasCells(layout);
+      sizeCanvas(canvas, Math.round(across * cell), down * cell);
       frame.setCell(cell);
       frame.label(s.f);
       ctx.fillStyle = '#000';
@@ -198,9 +198,10 @@ export const mountQuadricsWithoutWebGL: MountFigure = async (root, store) => {
       for (let k = 0; k < MODELS.length * EXPONENTS.length; k++) {
         const light = columnLighting(k, s.f),
           model = MODELS[Math.floor(k / EXPONENTS.length)] as CpuModel;
-        rasters.images.forEach((img, row) => {
+        rasters.images.forEach((img, s) => {
           shadeNormals(image.data, img, (N) => specularColour(N, N, EYE, light, model));
-          ctx.putImageData(image, Math.round(columnX(k) * cell), row * cell);
+          const [cx, cy] = cellOrigin(layout, k, s);
+          ctx.putImageData(image, Math.round(cx * cell), cy * cell);
         });
       }
     },

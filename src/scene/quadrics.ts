@@ -10,13 +10,13 @@ import { createMeshMaterial } from '../shaders/mesh-material.ts';
 import { setSpecular } from '../shaders/specular-uniforms.ts';
 import { createGlView, runResizableView } from './gl-view.ts';
 import {
+  canvasCells,
+  cellOrigin,
   columnLighting,
-  columnX,
-  COLUMNS,
   createQuadricsFrame,
   EXPONENTS,
   MODELS,
-  SHAPES,
+  type QuadricsLayout,
 } from './quadrics-frame.ts';
 import { createQuadricMeshes } from './quadrics-shapes.ts';
 import './scene.css';
@@ -31,17 +31,21 @@ export const mountQuadrics: MountFigure = (root, store) => {
   const materials = MODELS.flatMap((model) => EXPONENTS.map(() => createMeshMaterial(model)));
   const camera = new OrthographicCamera(-1, 1, 1, -1, 0.5, 4);
   camera.position.z = 2;
-  let cell = 0;
+  let cell = 0,
+    layout: QuadricsLayout = 'wide';
   const view = createGlView(canvas, {
     name: 'quadrics',
     store,
     resources: { geometries, materials },
     draw(renderer) {
+      const { down } = canvasCells(layout);
       materials.forEach((material, k) => {
-        const x = Math.round(columnX(k) * cell);
-        scenes.forEach((scene, row) => {
-          (meshes[row] as Mesh).material = material;
-          const y = (SHAPES.length - 1 - row) * cell;
+        scenes.forEach((scene, s) => {
+          (meshes[s] as Mesh).material = material;
+          const [cx, cy] = cellOrigin(layout, k, s);
+          // The viewport's y counts from the canvas's bottom.
+          const x = Math.round(cx * cell),
+            y = (down - 1 - cy) * cell;
           renderer.setViewport(x, y, cell, cell);
           renderer.setScissor(x, y, cell, cell);
           renderer.render(scene, camera);
@@ -61,10 +65,11 @@ export const mountQuadrics: MountFigure = (root, store) => {
   };
 
   const resize = () => {
-    const next = frame.fitCell(root);
-    if (next === cell) return false;
-    cell = next;
-    view.renderer.setSize(COLUMNS * cell, SHAPES.length * cell);
+    const next = frame.fit(root);
+    if (next.cell === cell && next.layout === layout) return false;
+    ({ cell, layout } = next);
+    const { across, down } = canvasCells(layout);
+    view.renderer.setSize(across * cell, down * cell);
     frame.setCell(cell);
     return true;
   };

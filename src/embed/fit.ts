@@ -43,26 +43,65 @@ export function fitScale(w: number, h: number, min: { width: number; height: num
   return Math.min(1, w / min.width, h / min.height);
 }
 
+/** How much a table grows at most in a frame larger than it: its type at twice the article's. */
+const MAX_GROWTH = 2;
+
+/** Whether anything in `body` (the body itself or a box inside it) scrolls: its content does not fit. */
+function overflows(body: HTMLElement): boolean {
+  if (body.scrollHeight > body.clientHeight + 1 || body.scrollWidth > body.clientWidth + 1) return true;
+  for (const el of body.querySelectorAll<HTMLElement>('*'))
+    if (el.scrollWidth > el.clientWidth + 1 && getComputedStyle(el).overflowX !== 'visible') return true;
+  return false;
+}
+
+/**
+ * The largest scale (1 to MAX_GROWTH, to a hundredth) at which a figure that scrolls in a small frame (a
+ * table) still fits a frame larger than it, its rows, text and columns growing alike; `layOut(k)` lays the
+ * body out at scale k. The first guess stretches the content's height to the frame's.
+ */
+function growScale(body: HTMLElement, h: number, layOut: (k: number) => void): number {
+  const bottom = Math.max(0, ...[...body.children].map((c) => (c as HTMLElement).offsetTop + c.clientHeight));
+  const used = bottom + (parseFloat(body.style.padding) || 0);
+  const fits = (k: number) => (layOut(k), !overflows(body));
+  let lo = 1,
+    hi = MAX_GROWTH;
+  const guess = Math.min(hi, h / Math.max(1, used));
+  if (fits(guess)) lo = guess;
+  else hi = guess;
+  while (hi - lo > 0.01) {
+    const mid = (lo + hi) / 2;
+    if (fits(mid)) lo = mid;
+    else hi = mid;
+  }
+  layOut(lo);
+  return lo;
+}
+
 /**
  * Lays `body` over the w × h stage with `pad` px of padding, at the scale its figure's smallest legible
  * frame needs there, scaled down to fit; a figure whose height follows its width (the canvases) may still
  * be taller than that: then it is scaled further, keeping the width it was laid out at (so that a figure
- * sized by its width does not grow again) and centred across. Returns the scale and the left offset.
+ * sized by its width does not grow again) and centred across. A table scrolls in a smaller frame and
+ * grows to fill a larger one (growScale). Returns the scale and the left offset.
  */
 function scaleBody(body: HTMLElement, w: number, h: number, pad: number, row: FigureFrames) {
   const inner = { w: Math.max(1, w - 2 * pad), h: Math.max(1, h - 2 * pad) };
   const k0 = row.scrolls || row.relayouts ? 1 : fitScale(inner.w, inner.h, row.minFrame);
-  body.style.padding = `${pad / k0}px`;
-  body.style.width = `${w / k0}px`;
-  body.style.height = `${h / k0}px`;
+  const layOut = (k: number) => {
+    body.style.padding = `${pad / k}px`;
+    body.style.width = `${w / k}px`;
+    body.style.height = `${h / k}px`;
+  };
+  layOut(k0);
   let k = k0;
-  if (!row.scrolls) {
+  if (row.scrolls && !overflows(body)) k = growScale(body, h, layOut);
+  else if (!row.scrolls) {
     const contentH = body.scrollHeight;
     const contentW = Math.max(body.clientWidth, body.scrollWidth);
     k = Math.min(k0, h / Math.max(1, contentH), w / Math.max(1, contentW));
     if (k < k0) body.style.height = `${h / k}px`;
   }
-  body.style.transform = k < 1 ? `scale(${k})` : '';
+  body.style.transform = k === 1 ? '' : `scale(${k})`;
   return { k, left: Math.max(0, (w - body.offsetWidth * k) / 2) };
 }
 

@@ -90,12 +90,14 @@ export function compactLayout(layout: Layout, w: number, h: number): Layout {
   if (x2 && JSON.stringify((layout.xaxis as Layout | undefined)?.title) === JSON.stringify(x2.title))
     out.xaxis = { ...(out.xaxis as Layout), title: { text: '' } };
   const margin = (layout.margin ?? {}) as Record<string, number>;
-  out.margin = { l: 36, r: 6, t: Math.min(margin.t ?? 10, 20), b: 28 };
+  const m = { l: 36, r: 6, t: Math.min(margin.t ?? 10, 20), b: 28 };
+  out.margin = m;
   out.font = { ...(layout.font as Layout | undefined), size: 10 };
   out.annotations = ((layout.annotations ?? []) as Layout[]).map((a) => ({
     ...a,
-    // About 6 px a character at 10 px type.
-    text: typeof a.text === 'string' ? shortTitle(a.text, Math.floor((w - 12) / 6)) : a.text,
+    // A panel title starts at the plot's left edge: the graph's width less the margins, at about 6.5 px a
+    // character of 10 px type.
+    text: typeof a.text === 'string' ? shortTitle(a.text, Math.floor((w - m.l - m.r) / 6.5)) : a.text,
     font: { ...(a.font as Layout | undefined), size: 10 },
   }));
   const tiny = w < NO_LEGEND_BELOW.width || h < NO_LEGEND_BELOW.height;

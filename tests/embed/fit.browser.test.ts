@@ -16,24 +16,9 @@ const SIZES = [
 
 /**
  * What does not fit yet, by frame and figure, as measured (the embedding work's report lists each; an entry
- * that fits fails the test): the plots, Figures 1 and 4, the sphere and the tables fill their frames; the
- * wide canvases do not cover half of a 4:3 frame (the lab's row of three spheres is 3:1, Figure 3 about
- * 2.4:1, Figure 2 with its row labels a little wider than square), nor do Tables 1 and 2 the height of a
- * 1600×1200 one; the identity explorer's terms scroll inside their box in a 240×180 frame.
+ * that fits fails the test): the lab's row of three spheres (3:1) does not cover half of a 4:3 frame.
  */
-const NOT_YET = new Set([
-  '240×180 lab: cover',
-  '240×180 grid: cover',
-  '240×180 quadrics: cover',
-  '240×180 identity: text',
-  '640×480 lab: cover',
-  '640×480 grid: cover',
-  '640×480 quadrics: cover',
-  '1600×1200 lab: cover',
-  '1600×1200 quadrics: cover',
-  '1600×1200 table1: cover',
-  '1600×1200 table2: cover',
-]);
+const NOT_YET = new Set(['240×180 lab: cover', '640×480 lab: cover', '1600×1200 lab: cover']);
 
 describe('embedded figures fit their frame', () => {
   for (const [width, height] of SIZES)

@@ -113,10 +113,13 @@ export function renderElementDocs(host: HTMLElement): void {
     p(
       'pad=PX (default 4) keeps the figure off the frame’s edge; black canvases get a visible edge. The ' +
         'sphere’s size=auto (the default in an embed) draws the largest sphere the frame holds, and outline=1 ' +
-        'rounds it and draws its rim. Below its smallest legible frame a plot takes a compact layout (fewer ' +
-        'ticks, short titles, the legend small or gone), a three.js figure or diagram is scaled down to fit, the ' +
-        'tables scroll, and Figure 5’s 3-D surface shows its heatmap (with a note saying so). theme and pad are ' +
-        'taken by every figure.',
+        'rounds it and draws its rim. Figures 2 and 3 take the largest cells the frame holds, Figure 3 in its ' +
+        'transposed layout (the exponents down, the shapes across) when that gives larger ones, as in a 4:3 ' +
+        'frame; a table in a frame larger than it grows, type and all, up to twice its size. Below its ' +
+        'smallest legible frame a plot takes a compact layout (fewer ticks, short titles, the legend small or ' +
+        'gone), a three.js figure or diagram is scaled down to fit, leaving out what the URL can set instead ' +
+        '(Figure 2’s r button, the identity explorer’s menu and coordinates), the tables scroll, and Figure 5’s ' +
+        '3-D surface shows its heatmap (with a note saying so). theme and pad are taken by every figure.',
     ),
     framesTable(),
   );

@@ -4,7 +4,7 @@
  * the canvas side that fits the column and the window.
  */
 import type { Store } from '../state/store.ts';
-import { fittedBox } from '../ui/fitted.ts';
+import { fittedBox, holderBottom } from '../ui/fitted.ts';
 import { GRID_LE, GRID_ROWS, PAPER_GRID_R } from './grid-cells.ts';
 
 const MAX_SIDE = 1400;
@@ -68,9 +68,11 @@ export function createGridFrame(canvas: HTMLCanvasElement, store: Store): GridFr
     fitSide(root) {
       const box = fittedBox(root);
       // As wide as the column allows and no taller than the window (less the heads and the button); in a
-      // fitted box, what the heads, the button and the gaps measure (the rows are the canvas's height).
+      // fitted box, less what the heads, the button, the gaps and any note measure (the rows are the
+      // canvas's height).
+      const around = () => holderBottom(element, root) - element.offsetTop - rows.offsetHeight;
       const avail = box
-        ? Math.min(box.width - rows.offsetWidth - 8, box.height - (element.offsetHeight - rows.offsetHeight))
+        ? Math.min(box.width - rows.offsetWidth - 8, box.height - around())
         : Math.min((root.clientWidth || MAX_SIDE) - (rows.offsetWidth || 100) - 8, innerHeight - 90);
       return GRID_LE.length * Math.floor(Math.min(MAX_SIDE, Math.max(200, avail)) / 5);
     },

@@ -7,7 +7,7 @@
  */
 import type { Vec3 } from '../math/index.ts';
 import type { SpecularSettings } from '../shaders/specular-uniforms.ts';
-import { fittedBox, type BoxSize } from '../ui/fitted.ts';
+import { fittedBox, holderBottom, offsetBottom, type BoxSize } from '../ui/fitted.ts';
 import { directionalLighting, halfDirection } from './lighting.ts';
 
 /** Figure 3's R.E exponents, one per column (N.H uses four times each). */
@@ -117,17 +117,23 @@ function placeLabels({ element, titles, heads, rowLabels }: Parts, layout: Quadr
   });
 }
 
-/** The cell at which `layout`, laid out now, fills `box`: the box less what its labels measure, per cell. */
-function cellIn({ element, heads, rows }: Parts, layout: QuadricsLayout, box: BoxSize): number {
+/**
+ * The cell at which `layout`, laid out now, fills the box of `root`: the box less what its labels (and any
+ * note below) measure, per cell.
+ */
+function cellIn(
+  { element, heads, rows }: Parts,
+  layout: QuadricsLayout,
+  root: HTMLElement,
+  box: BoxSize,
+): number {
   const { across, down } = canvasCells(layout);
-  const el = element.getBoundingClientRect();
+  // Layout px from the offset parent (the embed scales the body with a transform).
   const gap = parseFloat(getComputedStyle(element).rowGap) || 0;
-  const headsBottom = Math.max(
-    ...heads.filter((h) => !h.hidden).map((h) => h.getBoundingClientRect().bottom),
-  );
-  const below = el.bottom - rows.getBoundingClientRect().bottom;
+  const headsBottom = Math.max(...heads.filter((h) => !h.hidden).map(offsetBottom));
+  const below = holderBottom(element, root) - offsetBottom(rows);
   const byWidth = (box.width - rows.offsetWidth) / across;
-  const byHeight = (box.height - (headsBottom - el.top + gap) - below) / down;
+  const byHeight = (box.height - (headsBottom - element.offsetTop + gap) - below) / down;
   return Math.max(24, Math.floor(Math.min(MAX_WIDTH / across, byWidth, byHeight)));
 }
 
@@ -154,18 +160,18 @@ export function createQuadricsFrame(canvas: HTMLCanvasElement): QuadricsFrame {
   const use = (l: QuadricsLayout) => placeLabels(parts, (layout = l), f);
   const setCell = (cell: number) => element.style.setProperty('--quadrics-cell', `${cell}px`);
   /** The layout with the larger cells in `box`, and that cell once its labels are laid out at it. */
-  const fitBox = (box: BoxSize) => {
+  const fitBox = (root: HTMLElement, box: BoxSize) => {
     let best = { layout, cell: 0 };
     for (const l of LAYOUTS) {
       use(l);
-      const cell = cellIn(parts, l, box);
+      const cell = cellIn(parts, l, root, box);
       if (cell > best.cell) best = { layout: l, cell };
     }
     use(best.layout);
     // Labels wrap differently at another cell: settle on a cell that fits once laid out at it.
     for (let i = 0; i < 3; i++) {
       setCell(best.cell);
-      const cell = cellIn(parts, layout, box);
+      const cell = cellIn(parts, layout, root, box);
       if (cell >= best.cell) break;
       best.cell = cell;
     }
@@ -184,7 +190,7 @@ export function createQuadricsFrame(canvas: HTMLCanvasElement): QuadricsFrame {
     },
     fit(root) {
       const box = fittedBox(root);
-      if (box) return fitBox(box);
+      if (box) return fitBox(root, box);
       use('wide');
       // As wide as the column allows and no taller than the window (less the titles and heads).
       const { across } = canvasCells(layout);

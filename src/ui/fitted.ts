@@ -25,3 +25,19 @@ export function fittedBox(root: HTMLElement): BoxSize | null {
     height: root.clientHeight - px(cs.paddingTop) - px(cs.paddingBottom),
   };
 }
+
+/** The bottom edge of `el` in its offset parent's layout px (untouched by a scale transform on the way). */
+export function offsetBottom(el: HTMLElement): number {
+  return el.offsetTop + el.offsetHeight;
+}
+
+/**
+ * The lowest edge (layout px, from the offset parent) of a figure's own holder: `el`'s parent when the
+ * figure wraps `el` in one of its own (the CPU drawing adds its note there), else `el`; not `root`'s other
+ * children (a placeholder that goes once the figure is drawn).
+ */
+export function holderBottom(el: HTMLElement, root: HTMLElement): number {
+  const holder = el.parentElement && el.parentElement !== root ? el.parentElement : el;
+  const parts = holder === el ? [el] : [...holder.children].filter((c) => c instanceof HTMLElement);
+  return Math.max(offsetBottom(el), ...parts.map(offsetBottom));
+}

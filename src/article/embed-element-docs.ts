@@ -118,7 +118,7 @@ export function renderElementDocs(host: HTMLElement): void {
         'frame; a table in a frame larger than it grows, type and all, up to twice its size. Below its ' +
         'smallest legible frame a plot takes a compact layout (fewer ticks, short titles, the legend small or ' +
         'gone), a three.js figure or diagram is scaled down to fit, leaving out what the URL can set instead ' +
-        '(Figure 2’s r button, the identity explorer’s menu and coordinates), the tables scroll, and Figure 5’s ' +
+        '(Figure 2’s r button; the identity explorer’s vector coordinates, which its sphere shows), the tables scroll, and Figure 5’s ' +
         '3-D surface shows its heatmap (with a note saying so). theme and pad are taken by every figure.',
     ),
     framesTable(),

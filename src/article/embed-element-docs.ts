@@ -117,9 +117,10 @@ export function renderElementDocs(host: HTMLElement): void {
         'transposed layout (the exponents down, the shapes across) when that gives larger ones, as in a 4:3 ' +
         'frame; a table in a frame larger than it grows, type and all, up to twice its size. Below its ' +
         'smallest legible frame a plot takes a compact layout (fewer ticks, short titles, the legend small or ' +
-        'gone), a three.js figure or diagram is scaled down to fit, leaving out what the URL can set instead ' +
-        '(Figure 2’s r button; the identity explorer’s vector coordinates, which its sphere shows), the tables scroll, and Figure 5’s ' +
-        '3-D surface shows its heatmap (with a note saying so). theme and pad are taken by every figure.',
+        'gone), a three.js figure or diagram is scaled down to fit and leaves out what it can spare (Figure 2’s ' +
+        'r button, which the URL sets; the identity explorer’s vector coordinates, which its sphere shows), the ' +
+        'tables scroll, and Figure 5’s 3-D surface shows its heatmap (with a note saying so). theme and pad are ' +
+        'taken by every figure.',
     ),
     framesTable(),
   );

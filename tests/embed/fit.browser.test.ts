@@ -14,24 +14,6 @@ const SIZES = [
   [1600, 1200],
 ] as const;
 
-/**
- * What does not fit yet, by frame and figure, as measured (the embedding work's report lists each; an entry
- * that fits fails the test): the plots, Figures 1 and 4, the sphere and the tables fill their frames; the
- * wide canvases do not cover half of a 4:3 frame (the lab's row of three spheres is 3:1, Figure 3 about
- * 2.4:1, Figure 2 with its row labels a little wider than square), nor do Tables 1 and 2 the height of a
- * 1600×1200 one; the identity explorer's terms scroll inside their box in a 240×180 frame.
- */
-const NOT_YET = new Set([
-  '240×180 grid: cover',
-  '240×180 quadrics: cover',
-  '240×180 identity: text',
-  '640×480 grid: cover',
-  '640×480 quadrics: cover',
-  '1600×1200 quadrics: cover',
-  '1600×1200 table1: cover',
-  '1600×1200 table2: cover',
-]);
-
 describe('embedded figures fit their frame', () => {
   for (const [width, height] of SIZES)
     it(`at ${width}×${height}`, async () => {
@@ -81,19 +63,15 @@ describe('embedded figures fit their frame', () => {
           return { scrolls, outside, cover };
         });
         const row = figureRow(fig);
-        // Each check that fails is a failure unless NOT_YET lists it; one NOT_YET lists that passes is too.
-        const check = (what: string, bad: boolean, says: string) => {
-          const listed = NOT_YET.has(`${width}×${height} ${fig}: ${what}`);
-          if (bad && !listed) failures.push(`${fig}: ${says}`);
-          if (!bad && listed) failures.push(`${fig}: fits now (${what}): take it off NOT_YET`);
-        };
-        check('scroll', !row.scrolls && r.scrolls, 'scroll bars');
+        // Every figure, every frame: no scroll bars or text outside it (unless the figure scrolls, as its row
+        // documents), and a drawing that covers at least half of it.
+        const check = (bad: boolean, says: string) => void (bad && failures.push(`${fig}: ${says}`));
+        check(!row.scrolls && r.scrolls, 'scroll bars');
         check(
-          'text',
           !row.scrolls && r.outside.length > 0,
           `text outside the frame: ${r.outside.slice(0, 3).join(' | ')}`,
         );
-        check('cover', r.cover < 0.5, `the drawing covers ${(r.cover * 100).toFixed(0)}% of the frame`);
+        check(r.cover < 0.5, `the drawing covers ${(r.cover * 100).toFixed(0)}% of the frame`);
       }
       expect(failures).toEqual([]);
       expect(errors).toEqual([]);

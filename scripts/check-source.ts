@@ -2,7 +2,8 @@
  * Checks the shape of src/ that the type checker and the linter do not: no import cycles (static
  * imports, re-exports and dynamic import(); type-only imports are erased by the build and cannot form a
  * load-order cycle, so they are not edges), nothing outside src/embed/ imports from src/embed/ (the embed
- * page's entry), and no function longer than MAX_FUNCTION_LINES. Prints each problem and exits 1.
+ * page's entry), no function longer than MAX_FUNCTION_LINES, and a one-line JSDoc on every exported
+ * function (details go in the body or src/math/NOTES.md). Prints each problem and exits 1.
  * Run: `npx tsx scripts/check-source.ts` (part of `npm test`).
  */
 import { readdirSync, readFileSync } from 'node:fs';
@@ -12,10 +13,35 @@ import ts from 'typescript';
 /** The longest function (in lines, nested functions included) the check lets through. */
 export const MAX_FUNCTION_LINES = 80;
 
-/** A module's value imports, as paths relative to the source root, and its over-long functions. */
+/** A module's value imports, as paths relative to the source root, its over-long functions and badly documented exports. */
 export interface ModuleFacts {
   imports: string[];
   longFunctions: { name: string; line: number; lines: number }[];
+  /** Exported functions without a JSDoc, or with one of more than one line of text. */
+  undocumented: { name: string; line: number; lines: number }[];
+}
+
+/** Whether `node` is an exported function: a function declaration, or a const set to an arrow or function expression. */
+function exportedFunction(node: ts.Node): ts.Node | null {
+  const exported = (n: ts.Node) =>
+    ts.canHaveModifiers(n) && (ts.getModifiers(n) ?? []).some((m) => m.kind === ts.SyntaxKind.ExportKeyword);
+  if (ts.isFunctionDeclaration(node) && node.body && exported(node)) return node;
+  if (!ts.isVariableStatement(node) || !exported(node)) return null;
+  const init = node.declarationList.declarations[0]?.initializer;
+  return init && (ts.isArrowFunction(init) || ts.isFunctionExpression(init)) ? node : null;
+}
+
+/** The lines of text in `node`'s JSDoc (0 when it has none). */
+function jsDocLines(node: ts.Node, source: ts.SourceFile): number {
+  const docs = ts.getJSDocCommentsAndTags(node).filter(ts.isJSDoc);
+  const doc = docs.at(-1);
+  if (!doc) return 0;
+  const text = source.text.slice(doc.getStart(source), doc.getEnd());
+  return text
+    .replace(/^\/\*\*|\*\/$/g, '')
+    .split('\n')
+    .map((l) => l.replace(/^\s*\*?/, '').trim())
+    .filter((l) => l !== '').length;
 }
 
 /** Whether an import declaration brings in values at run time (not `import type`, not all-`type` names). */
@@ -51,7 +77,20 @@ export function moduleFacts(fileName: string, text: string, maxLines = MAX_FUNCT
   const source = ts.createSourceFile(fileName, text, ts.ScriptTarget.Latest, true);
   const imports: string[] = [];
   const longFunctions: ModuleFacts['longFunctions'] = [];
+  const undocumented: ModuleFacts['undocumented'] = [];
   const visit = (node: ts.Node) => {
+    const fn = exportedFunction(node);
+    if (fn) {
+      const lines = jsDocLines(fn, source);
+      if (lines !== 1)
+        undocumented.push({
+          name: ts.isFunctionDeclaration(fn)
+            ? (fn.name?.text ?? 'default')
+            : functionName((fn as ts.VariableStatement).declarationList.declarations[0]!.initializer!),
+          line: source.getLineAndCharacterOfPosition(fn.getStart(source)).line + 1,
+          lines,
+        });
+    }
     if (ts.isImportDeclaration(node) && importsValues(node) && ts.isStringLiteral(node.moduleSpecifier))
       imports.push(node.moduleSpecifier.text);
     else if (ts.isExportDeclaration(node) && reexportsValues(node) && node.moduleSpecifier)
@@ -72,7 +111,7 @@ export function moduleFacts(fileName: string, text: string, maxLines = MAX_FUNCT
     ts.forEachChild(node, visit);
   };
   visit(source);
-  return { imports, longFunctions };
+  return { imports, longFunctions, undocumented };
 }
 
 /** The graph of `files` (path → text, paths relative to one root, `/`-separated): each file's local imports. */
@@ -177,11 +216,19 @@ export function checkSource(srcDir: string): string[] {
   const problems = findCycles(graph).map((c) => `import cycle: ${c.join(' -> ')}`);
   for (const edge of importsInto(graph, 'embed'))
     problems.push(`imports the embed page's folder (only its entry may use it): ${edge}`);
-  for (const [file, text] of files)
-    for (const f of moduleFacts(file, text).longFunctions)
+  for (const [file, text] of files) {
+    const facts = moduleFacts(file, text);
+    for (const f of facts.longFunctions)
       problems.push(
         `function over ${MAX_FUNCTION_LINES} lines: ${file}:${f.line} ${f.name} (${f.lines} lines)`,
       );
+    for (const f of facts.undocumented)
+      problems.push(
+        f.lines === 0
+          ? `exported function without a JSDoc: ${file}:${f.line} ${f.name}`
+          : `exported function's JSDoc is ${f.lines} lines, not one: ${file}:${f.line} ${f.name}`,
+      );
+  }
   return problems;
 }
 
@@ -190,6 +237,6 @@ if (process.argv[1] && normalize(process.argv[1]) === normalize(import.meta.file
   for (const p of problems) console.error(p);
   if (problems.length > 0) process.exit(1);
   console.log(
-    `check-source: no import cycles, nothing outside src/embed/ imports from it, no function over ${MAX_FUNCTION_LINES} lines`,
+    `check-source: no import cycles, nothing outside src/embed/ imports from it, no function over ${MAX_FUNCTION_LINES} lines, one-line JSDoc on every exported function`,
   );
 }

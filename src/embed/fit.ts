@@ -105,19 +105,17 @@ function scaleBody(body: HTMLElement, w: number, h: number, pad: number, row: Fi
   return { k, left: Math.max(0, (w - body.offsetWidth * k) / 2) };
 }
 
-/**
- * Fits the figure of `store` to the frame: pads its body, marks `root` for fit.css, and keeps the figure in step
- * with the frame's size. A frame smaller than the figure's smallest legible layout (its registry row's
- * minFrame) gets that layout scaled down to fit, labels and all, unless the figure scrolls instead (the
- * tables); the sphere (size=auto) and Figure 5 (its heatmap in a small frame) change their state.
- * Returns the notes it shows and the function that stops watching.
- */
+/** Fits the figure of `store` to the frame and keeps it fitted; returns its notes and the function that stops it. */
 export function fitFigure(
   root: HTMLElement,
   body: HTMLElement,
   store: Store,
   autoSize: boolean,
 ): { notes: () => string[]; stop: () => void } {
+  // It pads the body, marks `root` for fit.css, and follows the frame's size. A frame smaller than the
+  // figure's smallest legible layout (its registry row's minFrame) gets that layout scaled down to fit,
+  // labels and all, unless the figure scrolls instead (the tables, which a larger frame scales up); the
+  // sphere (size=auto) and Figure 5 (its heatmap in a small frame) change their state.
   const s0: Readonly<State> = store.get();
   root.classList.add('fit', `fit-${s0.fig}`);
   root.classList.toggle('fit-outline', s0.outline);

@@ -31,12 +31,11 @@ export function offsetBottom(el: HTMLElement): number {
   return el.offsetTop + el.offsetHeight;
 }
 
-/**
- * The lowest edge (layout px, from the offset parent) of a figure's own holder: `el`'s parent when the
- * figure wraps `el` in one of its own (the CPU drawing adds its note there), else `el`; not `root`'s other
- * children (a placeholder that goes once the figure is drawn).
- */
+/** The lowest edge (layout px, from the offset parent) of a figure's own holder. */
 export function holderBottom(el: HTMLElement, root: HTMLElement): number {
+  // The holder is `el`'s parent when the figure wraps `el` in one of its own (the CPU drawing adds its note
+  // there), else `el`; `root`'s other children do not count (a placeholder that goes once the figure is
+  // drawn).
   const holder = el.parentElement && el.parentElement !== root ? el.parentElement : el;
   const parts = holder === el ? [el] : [...holder.children].filter((c) => c instanceof HTMLElement);
   return Math.max(offsetBottom(el), ...parts.map(offsetBottom));

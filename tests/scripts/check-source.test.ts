@@ -58,7 +58,7 @@ describe('the source check', () => {
   });
 
   it('reports a file outside embed/ that imports from embed/, and a function over the limit', () => {
-    const long = `export function big() {\n${'  void 0;\n'.repeat(90)}}\n`;
+    const long = `/** Big. */\nexport function big() {\n${'  void 0;\n'.repeat(90)}}\n`;
     const dir = tree({
       'embed/main.ts': "import { m } from '../ui/mount.ts';\nexport const e = m;\n",
       'ui/mount.ts': 'export const m = 1;\n',
@@ -67,7 +67,41 @@ describe('the source check', () => {
     });
     expect(checkSource(dir)).toEqual([
       "imports the embed page's folder (only its entry may use it): ui/describe.ts -> embed/main.ts",
-      'function over 80 lines: ui/long.ts:1 big (92 lines)',
+      'function over 80 lines: ui/long.ts:2 big (92 lines)',
+    ]);
+  });
+
+  it('asks every exported function for a one-line JSDoc, and nothing of the rest', () => {
+    const dir = tree({
+      'math/a.ts': [
+        '/** One line. */',
+        'export function good(): number {',
+        '  return 1;',
+        '}',
+        '/**',
+        ' * Still one line, written on three.',
+        ' */',
+        'export const arrow = (): number => 2;',
+        'export function bare(): number {',
+        '  return 3;',
+        '}',
+        '/**',
+        ' * First line,',
+        ' * and a second.',
+        ' */',
+        'export const two = function (): number {',
+        '  return 4;',
+        '};',
+        'function inner(): number {',
+        '  return 5;',
+        '}',
+        'export const value = inner();',
+        '',
+      ].join('\n'),
+    });
+    expect(checkSource(dir)).toEqual([
+      'exported function without a JSDoc: math/a.ts:9 bare',
+      "exported function's JSDoc is 2 lines, not one: math/a.ts:16 two",
     ]);
   });
 });

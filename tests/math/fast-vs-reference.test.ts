@@ -28,51 +28,41 @@ const SCENES: Pick<FiniteOptions, 'eyeDist' | 'lightDist'>[] = [
   { eyeDist: 20, lightDist: 20 },
 ];
 
+/** maxPixelErrorFinite and the full-grid search agree on `o`: the value to 1e-7, the normal where it is unique. */
+function expectSameExtreme(o: FiniteOptions): void {
+  const a = maxPixelErrorFinite(o),
+    b = finiteRef(o);
+  const where = JSON.stringify(o);
+  expect(Math.abs(a.value - b.value), where).toBeLessThanOrEqual(1e-7 * Math.max(1, Math.abs(b.value)));
+  // |Y| = 255 is a plateau (f = 0: −255 wherever R·E ≤ 0) and |Y| below 1e-12 is taken as 0: any normal
+  // there is the extreme.
+  if (Math.abs(b.value) < 255 - 1e-9 && Math.abs(b.value) > 1e-6) {
+    expect(Math.abs(a.phiDeg - b.phiDeg), where).toBeLessThan(1e-3);
+    expect(Math.abs(a.thetaDeg - b.thetaDeg), where).toBeLessThan(1e-3);
+  }
+}
+
 describe('maxPixelErrorFinite against the full-grid search it replaced', () => {
   it('finds the same extreme (1e-7 relative; the same normal where it is unique) over [L,E], r, f, eye and light', () => {
     let k = 0;
-    for (const leDeg of [0, 60, 120, 170, 180]) {
-      for (const r of [1, 10, 60]) {
-        for (const f of [0, 0.5, 4, 16]) {
-          for (const sc of SCENES) {
-            const o: FiniteOptions = { leDeg, r, f, ...sc, cutoff: k++ % 2 === 1 };
-            const a = maxPixelErrorFinite(o),
-              b = finiteRef(o);
-            const where = JSON.stringify(o);
-            expect(Math.abs(a.value - b.value), where).toBeLessThanOrEqual(
-              1e-7 * Math.max(1, Math.abs(b.value)),
-            );
-            // |Y| = 255 is a plateau (f = 0: −255 wherever R·E ≤ 0) and |Y| below 1e-12 is taken as 0:
-            // any normal there is the extreme.
-            if (Math.abs(b.value) < 255 - 1e-9 && Math.abs(b.value) > 1e-6) {
-              expect(Math.abs(a.phiDeg - b.phiDeg), where).toBeLessThan(1e-3);
-              expect(Math.abs(a.thetaDeg - b.thetaDeg), where).toBeLessThan(1e-3);
-            }
-          }
-        }
-      }
-    }
+    for (const leDeg of [0, 60, 120, 170, 180])
+      for (const r of [1, 10, 60])
+        for (const f of [0, 0.5, 4, 16])
+          for (const sc of SCENES) expectSameExtreme({ leDeg, r, f, ...sc, cutoff: k++ % 2 === 1 });
   }, 180_000);
 
   it('finds the same extreme at r = 1000 (the worst settings of the bench: the widest grids and the tightest lobes)', () => {
+    // Each scene at f = 4 and 16, the [L,E] going round 0°–179° (each about three times), the cut-off on
+    // every third: the full-grid search takes ~0.4 s a case at r = 1000, so not every combination.
+    const les = [0, 90, 150, 170, 179];
+    const scenes = [...SCENES, { eyeDist: 1.5, lightDist: 1.5 }, { eyeDist: 50 }];
     let k = 0;
-    for (const leDeg of [0, 90, 150, 170, 179]) {
-      for (const f of [4, 16]) {
-        for (const sc of [...SCENES, { eyeDist: 1.5, lightDist: 1.5 }, { eyeDist: 50 }]) {
-          const o: FiniteOptions = { leDeg, r: 1000, f, ...sc, cutoff: k++ % 3 === 2 };
-          const a = maxPixelErrorFinite(o),
-            b = finiteRef(o);
-          const where = JSON.stringify(o);
-          expect(Math.abs(a.value - b.value), where).toBeLessThanOrEqual(
-            1e-7 * Math.max(1, Math.abs(b.value)),
-          );
-          if (Math.abs(b.value) < 255 - 1e-9 && Math.abs(b.value) > 1e-6) {
-            expect(Math.abs(a.phiDeg - b.phiDeg), where).toBeLessThan(1e-3);
-            expect(Math.abs(a.thetaDeg - b.thetaDeg), where).toBeLessThan(1e-3);
-          }
-        }
-      }
-    }
+    scenes.forEach((sc, i) =>
+      [4, 16].forEach((f, j) => {
+        const leDeg = les[(2 * i + j) % les.length]!;
+        expectSameExtreme({ leDeg, r: 1000, f, ...sc, cutoff: k++ % 3 === 2 });
+      }),
+    );
   }, 600_000);
 
   it('gives the same sweep over distance at r = 200, f = 16 (the narrow lobes the block bound prunes most)', () => {

@@ -20,8 +20,6 @@ export interface LabLayout {
   place(grid: LabGrid): void;
   /** The height of the tallest title at a cell's width (CSS px). */
   titleHeight(cell: number): number;
-  /** The spheres' layout last placed. */
-  grid(): LabGrid | null;
   /** Shows the markers at viewport position p of every sphere (null hides them). */
   mark(p: readonly [number, number] | null): void;
   /** Puts `el` where the readout goes (replacing the previous one). */
@@ -126,7 +124,6 @@ export function createLabLayout(
       for (const h of heads) Object.assign(h.style, { width: `${cell}px`, height: '' });
       return Math.max(...heads.map((h) => h.offsetHeight));
     },
-    grid: () => placed,
     mark(p) {
       markers.forEach((m, k) => {
         const box = placed?.spheres[k];

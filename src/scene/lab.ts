@@ -12,6 +12,7 @@ import type { Store } from '../state/store.ts';
 import { createSphereMaterial, createViewportTriangle } from '../shaders/sphere-material.ts';
 import { setModel, setSpecular, type Model } from '../shaders/specular-uniforms.ts';
 import { onHover, setHover, type HoverNormal } from '../ui/hover.ts';
+import { fittedBox } from '../ui/fitted.ts';
 import { createGlView, type GlView } from './gl-view.ts';
 import { createReadout, labValues, readoutRows } from './lab-readout.ts';
 import { arrangeLab, bestArrangement, cellSide, type LabArrangement, type LabGrid } from './lab-arrange.ts';
@@ -150,19 +151,15 @@ function labText(layout: LabLayout, spheres: LabSpheres) {
 const AIR = 8;
 
 /**
- * The room the lab has for its spheres in `root`: its content width, and in an embed's frame (fit.ts) also a
- * height, the frame's in the units `root` is laid out in (it may be scaled to fit). In a frame wider than
- * tall the readout, settings and legend go beside the spheres (class lab-beside), else under them.
+ * The room the lab has for its spheres in `root`: its content width, and in a fitted box (an embed's frame,
+ * ui/fitted.ts) also a height. In a box wider than tall the readout, settings and legend go beside the
+ * spheres (class lab-beside), else under them.
  */
 function roomIn(root: HTMLElement, layout: LabLayout): { w: number; h: number; framed: boolean } {
-  // The content box: an embed pads the figure's root (pad=).
-  const cs = getComputedStyle(root);
-  const w = root.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) || MAX_WIDTH;
-  const frame = root.closest('.fit')?.querySelector<HTMLElement>(':scope > .fit-stage');
+  const box = fittedBox(root);
+  if (!box) return { w: root.clientWidth || MAX_WIDTH, h: innerHeight - 90, framed: false };
+  const { width: w, height: inner } = box;
   const { element, caption, below } = layout;
-  if (!frame?.clientWidth) return { w, h: innerHeight - 90, framed: false };
-  const height = (frame.clientHeight * root.offsetWidth) / frame.clientWidth;
-  const inner = height - parseFloat(cs.paddingTop) - parseFloat(cs.paddingBottom);
   const beside = getComputedStyle(below).display !== 'none' && w > 1.1 * inner;
   element.classList.toggle('lab-beside', beside);
   const stage = element.querySelector<HTMLElement>('.lab-stage');

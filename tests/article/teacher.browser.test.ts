@@ -175,21 +175,28 @@ describe('a teacher reading the article', () => {
   }) => {
     await page.setViewportSize({ width: 375, height: 800 });
     await page.goto(article());
-    await page.waitForTimeout(500);
-    const eqs = await page.evaluate(() =>
-      [...document.querySelectorAll<HTMLElement>('.equation')].map((row) => {
-        const box = row.querySelector<HTMLElement>('.katex-display') as HTMLElement;
-        const num = row.querySelector<HTMLElement>('.equation-number');
-        return {
-          wide: box.scrollWidth > box.clientWidth + 1,
-          tab: box.tabIndex,
-          label: box.getAttribute('aria-label') ?? '',
-          cut: box.dataset.cut ?? '',
-          number: num?.textContent ?? '',
-          numberRight: num ? num.getBoundingClientRect().right : 0,
-        };
-      }),
-    );
+    const read = () =>
+      page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('.equation')].map((row) => {
+          const box = row.querySelector<HTMLElement>('.katex-display') as HTMLElement;
+          const num = row.querySelector<HTMLElement>('.equation-number');
+          return {
+            wide: box.scrollWidth > box.clientWidth + 1,
+            tab: box.tabIndex,
+            label: box.getAttribute('aria-label') ?? '',
+            cut: box.dataset.cut ?? '',
+            number: num?.textContent ?? '',
+            numberRight: num ? num.getBoundingClientRect().right : 0,
+          };
+        }),
+      );
+    // The boxes are marked a frame after start-up, which on a loaded machine may be seconds after load.
+    await expect
+      .poll(async () => (await read()).filter((e) => e.wide && e.tab === 0 && e.cut).length, {
+        timeout: 30_000,
+      })
+      .toBeGreaterThanOrEqual(4);
+    const eqs = await read();
     const wide = eqs.filter((e) => e.wide);
     expect(wide.length).toBeGreaterThanOrEqual(4);
     for (const e of wide) {

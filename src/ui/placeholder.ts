@@ -1,44 +1,39 @@
 /**
  * What a figure's place shows while it is not drawn: its title and what it is computing, at about its
- * drawn size (both from its registry row), busy for assistive technology; and, on a redraw that takes
+ * drawn size (figures/places.ts), busy for assistive technology; and, on a redraw that takes
  * longer than REDRAW_MARK_MS, a quiet mark on the figure until the redraw is done.
  */
+import { placeholderMarkup } from '../figures/places.ts';
 import { figureRow, type FigureName } from '../figures/registry.ts';
 
 /** How long a redraw may take before its figure shows that it is busy. */
 export const REDRAW_MARK_MS = 150;
 
-/** Gives `el` the reserved height of figure `name` (CSS custom properties that styles.css reads). */
-function reserve(el: HTMLElement, name: FigureName): void {
-  const r = figureRow(name).reserve;
-  if ('aspect' in r) el.style.setProperty('--reserve-aspect', String(r.aspect));
-  else {
-    el.style.setProperty('--reserve', `${r.wide}px`);
-    el.style.setProperty('--reserve-phone', `${r.phone}px`);
-  }
-}
-
-/** Fills `el` with figure `name`'s placeholder (title, status, aria-busy); returns its remover. */
-export function holdPlace(el: HTMLElement, name: FigureName): () => void {
-  // The placeholder is the figure's title and a role="status" line saying what is being computed, over the
-  // figure's reserved room, with aria-busy="true"; it is removed when the figure is drawn or a message takes
-  // its place.
-  const row = figureRow(name);
-  reserve(el, name);
-  el.setAttribute('role', 'figure');
-  el.setAttribute('aria-label', row.title);
-  el.setAttribute('aria-busy', 'true');
+/** Writes figure `name`'s placeholder (figures/places.ts) into `el`; returns its box. */
+function writePlaceholder(el: HTMLElement, name: FigureName): HTMLElement {
+  const markup = placeholderMarkup(name);
+  for (const [key, value] of Object.entries(markup.attributes)) el.setAttribute(key, value);
+  for (const [key, value] of Object.entries(markup.style)) el.style.setProperty(key, value);
   const box = document.createElement('div');
   box.className = 'figure-placeholder';
   const title = document.createElement('p');
   title.className = 'figure-placeholder-title';
-  title.textContent = row.title;
+  title.textContent = markup.title;
   const status = document.createElement('p');
   status.className = 'figure-placeholder-status';
   status.setAttribute('role', 'status');
-  status.textContent = `${row.busy}…`;
+  status.textContent = markup.status;
   box.append(title, status);
   el.prepend(box);
+  return box;
+}
+
+/** Holds `el`'s place for figure `name` until drawn (the build's placeholder, else a new one); returns its remover. */
+export function holdPlace(el: HTMLElement, name: FigureName): () => void {
+  // The placeholder is the figure's title and a role="status" line saying what is being computed, over its
+  // reserved room, with aria-busy="true"; the build writes it into the article's HTML (vite-plugins/
+  // article-html.ts). It is removed when the figure is drawn or a message takes its place.
+  const box = el.querySelector<HTMLElement>(':scope > .figure-placeholder') ?? writePlaceholder(el, name);
   return () => {
     box.remove();
     el.removeAttribute('aria-busy');

@@ -1,6 +1,6 @@
 /**
- * The article as a teacher uses it in class: a skimming reader never sees a figure's place without its
- * title and a status, one Tab pass reaches every figure's controls in reading order, the controls work on
+ * The article as a teacher uses it in class: from the first paint (the HTML alone, before any script), a
+ * skimming reader never sees a figure's place without its title and a status, one Tab pass reaches every figure's controls in reading order, the controls work on
  * the scale of their quantity, Reset and Copy link do what they say, wide equations scroll on a phone with
  * their number in view, and the figures carry the paper's numbers.
  */
@@ -43,6 +43,50 @@ function onScreen(page: Page) {
 }
 
 describe('a teacher reading the article', () => {
+  it('sees every figure place with its title, a status and its room at first paint, before any script runs', async ({
+    page,
+  }) => {
+    // What the first paint shows is the HTML and CSS alone: the page's module script is held back.
+    await page.route('**/index.html*', async (route) => {
+      const response = await route.fetch();
+      const body = (await response.text()).replace(/<script type="module"[^>]*><\/script>/g, '');
+      await route.fulfill({ response, body });
+    });
+    for (const width of [1280, 375]) {
+      await page.setViewportSize({ width, height: 800 });
+      await page.goto(article());
+      expect(await page.locator('script[type="module"]').count()).toBe(0);
+      const places = await page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('[data-figure]')].map((el) => {
+          const style = getComputedStyle(el);
+          const reserve = parseFloat(
+            style.getPropertyValue(innerWidth < 700 ? '--reserve-phone' : '--reserve'),
+          );
+          const aspect = parseFloat(style.getPropertyValue('--reserve-aspect'));
+          const box = el.getBoundingClientRect();
+          return {
+            name: el.dataset.figure ?? '?',
+            title: el.querySelector('.figure-placeholder-title')?.textContent ?? '',
+            status: el.querySelector('.figure-placeholder [role="status"]')?.textContent ?? '',
+            busy: el.ariaBusy,
+            label: el.ariaLabel,
+            height: box.height,
+            room: aspect > 0 ? box.width / aspect : reserve,
+          };
+        }),
+      );
+      expect(places.length).toBeGreaterThanOrEqual(15);
+      for (const p of places) {
+        expect(p.title.length, p.name).toBeGreaterThan(10);
+        expect(p.label, p.name).toBe(p.title);
+        expect(p.status, p.name).toMatch(/^(drawing|computing) .+…$/);
+        expect(p.busy, p.name).toBe('true');
+        expect(p.room, p.name).toBeGreaterThan(100);
+        expect(p.height, p.name).toBeGreaterThanOrEqual(p.room - 1);
+      }
+    }
+  });
+
   it('skimming a screen every 0.5 s from a fresh load, never sees a figure place without its title and a status', async ({
     page,
   }) => {

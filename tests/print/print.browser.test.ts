@@ -3,9 +3,9 @@
  * (data-print-ready); Chromium's page.pdf() then fires beforeprint, which puts a picture of each WebGL
  * canvas, as drawn, in its place. Checked in the page (every figure drawn, every WebGL canvas pictured with
  * something in the picture, no control printed) and in the PDF, rasterised by poppler's pdftoppm (Debian's
- * poppler-utils; without it that check is skipped with a message): each figure printed alone has ink
- * in mid tones, and for a WebGL figure clearly more than the same page printed without its pictures (the
- * empty box this guards against: measured at 20 dpi, the pictures add 0.3–7 % of the page).
+ * poppler-utils, which .ci/run installs; elsewhere, without it, that check is skipped with a message):
+ * each figure printed alone has ink in mid tones, clearly more than the same page with the figure's
+ * drawing hidden (the empty box this guards against).
  */
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, inject } from 'vitest';
@@ -69,19 +69,19 @@ async function openForPrint(page: Page): Promise<string[]> {
     .evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.figure ?? ''));
 }
 
-/** CSS that prints figure `name` alone (and, for the control, without its pictures). */
-const alone = (name: string, withoutPictures: boolean) => `@media print {
+/** CSS that prints figure `name` alone (and, for the control, with its drawing hidden: an empty box). */
+const alone = (name: string, emptyBox: boolean) => `@media print {
   .masthead, main section > :not([data-figure]):not(.figure-row), .figure-row > :not([data-figure]),
   [data-figure]:not([data-figure="${name}"]), main section:not(:has([data-figure="${name}"])) {
     display: none !important;
   }
   main section { break-before: auto !important; }
-  ${withoutPictures ? 'img.print-snapshot { display: none !important; } .has-print-snapshot { display: block !important; }' : ''}
+  ${emptyBox ? `[data-figure="${name}"] :is(canvas, img, svg, table) { visibility: hidden !important; }` : ''}
 }`;
 
-/** Prints figure `name` alone; returns the PDF. */
-async function printAlone(page: Page, name: string, withoutPictures = false): Promise<Buffer> {
-  const style = await page.addStyleTag({ content: alone(name, withoutPictures) });
+/** Prints figure `name` alone (or its empty box); returns the PDF. */
+async function printAlone(page: Page, name: string, emptyBox = false): Promise<Buffer> {
+  const style = await page.addStyleTag({ content: alone(name, emptyBox) });
   const pdf = await page.pdf({ printBackground: true });
   await style.evaluate((el) => (el as Element).remove());
   return pdf;
@@ -111,27 +111,28 @@ describe('printing the article', () => {
     expect(await page.locator('img.print-snapshot').count()).toBe(0);
   });
 
-  it.skipIf(!PDFTOPPM)(
+  it.skipIf(!PDFTOPPM && !process.env.CI)(
     'gives each figure, printed alone, a drawing on its page: no empty box (needs pdftoppm)',
     { timeout: 600_000 },
     async ({ page }) => {
+      if (!PDFTOPPM)
+        throw new Error('CI needs pdftoppm (Debian poppler-utils, which .ci/run installs) for this check');
       const names = await openForPrint(page);
-      const shares: Record<string, { printed: number; without?: number }> = {};
+      const shares: Record<string, { printed: number; empty: number }> = {};
       for (const name of names) {
         const [first] = rasterise(await printAlone(page, name), 20);
-        const entry: { printed: number; without?: number } = { printed: first ? midToneShare(first) : 0 };
-        if (((await lastPrint(page))[name]?.pictures ?? 0) > 0) {
-          const [control] = rasterise(await printAlone(page, name, true), 20);
-          entry.without = control ? midToneShare(control) : 0;
-        }
-        shares[name] = entry;
+        const [control] = rasterise(await printAlone(page, name, true), 20);
+        shares[name] = {
+          printed: first ? midToneShare(first) : 0,
+          empty: control ? midToneShare(control) : 0,
+        };
       }
       console.log('print test: share of mid-tone pixels per figure page', JSON.stringify(shares));
       for (const [name, s] of Object.entries(shares)) {
         expect(s.printed, name).toBeGreaterThan(0.004);
-        // A fifth of a percent of the page more than the same page without its pictures: the drawing itself
-        // (Figure 4's pale hemisphere adds the least, 0.3 %).
-        if (s.without !== undefined) expect(s.printed - s.without, name).toBeGreaterThan(0.002);
+        // A fifth of a percent of the page more than the same page with the figure's drawing hidden: the
+        // drawing itself is on the page.
+        expect(s.printed - s.empty, name).toBeGreaterThan(0.002);
       }
     },
   );

@@ -7,7 +7,7 @@ import 'katex/dist/katex.min.css';
 import './styles.css';
 import { renderEmbedDocs } from './article/embed-docs.ts';
 import { renderElementDocs } from './article/embed-element-docs.ts';
-import { fitEquations } from './article/equations.ts';
+import { watchEquations } from './article/equations.ts';
 import { bindLiveNumbers } from './article/live.ts';
 import { mountInOrder } from './article/mount-order.ts';
 import { CONTROL_PARAMS, pageParams } from './article/page-params.ts';
@@ -51,7 +51,7 @@ document.getElementById('controls')?.append(
 );
 const urlNotes = document.getElementById('url-notes');
 if (urlNotes) showUrlNotes(urlNotes, notes);
-fitEquations(document);
+watchEquations(document);
 bindScrubs(document, store);
 const writeUrl = (step: number | null) =>
   history.replaceState(

@@ -1,57 +1,27 @@
 /**
  * A Vite plugin for the article: it splices the section fragments of src/article/sections/ into
  * index.html at `<!-- article -->`, and typesets every \( … \) and \[ … \] with KaTeX at build (and dev)
- * time, so the page ships rendered equations and no TeX engine (a TeX error fails the build), and writes
- * each figure's placeholder into its place, so that the first paint shows them.
+ * time, so the page ships rendered equations, each display one in its row (equation-rows.ts), and no TeX
+ * engine (a TeX error fails the build); and it writes each figure's placeholder into its place
+ * (figure-places.ts), so that the first paint shows them.
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import katex from 'katex';
 import type { Plugin } from 'vite';
-import { isFigureName } from '../src/figures/names.ts';
-import { placeholderMarkup } from '../src/figures/places.ts';
+import { equationRow } from './equation-rows.ts';
+import { writePlaceholders } from './figure-places.ts';
 
 const SECTIONS = join(import.meta.dirname, '..', 'src', 'article', 'sections');
 
-/** Replaces \( … \) (inline) and \[ … \] (display) in `html` by KaTeX's HTML and MathML. */
+/** Replaces \( … \) (inline) by KaTeX's HTML and MathML, and \[ … \] (display) by its equation row. */
 function typeset(html: string): string {
   return html.replace(
     /\\\[([\s\S]+?)\\\]|\\\(([\s\S]+?)\\\)/g,
     (_, display: string | undefined, inline: string | undefined) =>
-      katex.renderToString((display ?? inline ?? '').trim(), {
-        displayMode: display !== undefined,
-        throwOnError: true,
-        output: 'htmlAndMathml',
-      }),
-  );
-}
-
-/** `text` safe inside an HTML attribute value or element. */
-const escapeHtml = (text: string) => text.replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);
-
-/**
- * Writes into every empty `<div … data-figure="NAME"></div>` of `html` that figure's placeholder
- * (src/figures/places.ts; ui/placeholder.ts adopts it), so that the first paint, before any script runs,
- * shows each figure's title and status in its reserved room. Unknown names are left for the page to report.
- */
-export function writePlaceholders(html: string): string {
-  return html.replace(
-    /<div\b([^>]*?)\sdata-figure="([^"]*)"([^>]*)>\s*<\/div>/g,
-    (whole, before: string, name: string, after: string) => {
-      if (!isFigureName(name) || /\s(style|role|aria-label|aria-busy)=/.test(before + after)) return whole;
-      const m = placeholderMarkup(name);
-      const attributes = Object.entries(m.attributes)
-        .map(([key, value]) => ` ${key}="${escapeHtml(value)}"`)
-        .join('');
-      const style = Object.entries(m.style)
-        .map(([key, value]) => `${key}: ${value}`)
-        .join('; ');
-      return (
-        `<div${before} data-figure="${name}"${after}${attributes} style="${escapeHtml(style)}">` +
-        `<div class="figure-placeholder"><p class="figure-placeholder-title">${escapeHtml(m.title)}</p>` +
-        `<p class="figure-placeholder-status" role="status">${escapeHtml(m.status)}</p></div></div>`
-      );
-    },
+      display !== undefined
+        ? equationRow(display.trim())
+        : katex.renderToString((inline ?? '').trim(), { throwOnError: true, output: 'htmlAndMathml' }),
   );
 }
 

@@ -1,49 +1,34 @@
 /**
- * The article's display equations on any width: each becomes a row of a scroll box and its number, so a
- * wide equation scrolls sideways (fading out at each edge it is cut at, styles.css) while its number
- * stays in view; the box is a keyboard stop, labelled with the equation's number, while it scrolls.
+ * The article's display equations on any width: the build writes each as a row of a scroll box and its
+ * number (vite-plugins/equation-rows.ts), so a wide equation scrolls sideways while its number stays in
+ * view; here each box fades out at each edge it is cut at (data-cut, styles.css) and is a keyboard stop
+ * while it scrolls.
  */
 import { keyboardScrollable } from '../ui/scrollable.ts';
 
-/** Wraps every KaTeX display equation under `root` (build-time HTML) in its scroll box and number. */
-export function fitEquations(root: ParentNode): void {
-  for (const display of root.querySelectorAll<HTMLElement>('.katex-display')) {
-    if (display.parentElement?.classList.contains('equation')) continue;
-    const row = document.createElement('div');
-    row.className = 'equation';
-    display.replaceWith(row);
-    row.append(display);
-    const tag = display.querySelector<HTMLElement>('.katex-html > .katex-tag');
-    const number = tag?.textContent?.trim() ?? '';
-    if (tag) {
-      // The visible number moves beside the scroll box; the MathML (what a screen reader reads) keeps it.
-      const aside = document.createElement('span');
-      aside.className = 'equation-number';
-      aside.setAttribute('aria-hidden', 'true');
-      aside.textContent = number;
-      tag.remove();
-      row.append(aside);
-    }
-    display.setAttribute('role', 'group');
-    display.setAttribute(
-      'aria-label',
-      `${number ? `Equation ${number}` : 'Equation'} (scrolls sideways when wider than the screen)`,
-    );
-    keyboardScrollable(display);
-    markCuts(display);
+/** Watches every equation row's scroll box under `root` (build-time HTML): its cut edges and its tab stop. */
+export function watchEquations(root: ParentNode): void {
+  const boxes = [...root.querySelectorAll<HTMLElement>('.equation > .katex-display')];
+  for (const box of boxes) {
+    keyboardScrollable(box);
+    box.addEventListener('scroll', () => markCuts([box]), { passive: true });
   }
+  // One observer for all: its first report (after the first layout) marks them all, reading every box
+  // before writing any, so the start-up forces no layout.
+  const sizes = new ResizeObserver((entries) => markCuts(entries.map((e) => e.target as HTMLElement)));
+  for (const box of boxes) sizes.observe(box);
 }
 
-/** Keeps `box`'s data-cut at the edges its content is cut at ("left", "right", "left right" or none). */
-function markCuts(box: HTMLElement): void {
-  const mark = () => {
+/** Sets each box's data-cut to the edges its content is cut at ("left", "right", "left right" or none). */
+function markCuts(boxes: readonly HTMLElement[]): void {
+  const cuts = boxes.map((box) => {
     const left = box.scrollLeft > 1,
       right = box.scrollLeft + box.clientWidth < box.scrollWidth - 1;
-    const cut = [left && 'left', right && 'right'].filter(Boolean).join(' ');
+    return [left && 'left', right && 'right'].filter(Boolean).join(' ');
+  });
+  boxes.forEach((box, k) => {
+    const cut = cuts[k] as string;
     if (cut) box.dataset.cut = cut;
     else delete box.dataset.cut;
-  };
-  box.addEventListener('scroll', mark, { passive: true });
-  new ResizeObserver(mark).observe(box);
-  mark();
+  });
 }

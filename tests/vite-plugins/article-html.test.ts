@@ -2,12 +2,14 @@
  * The article's HTML as the build writes it: every figure's place holds its placeholder (title, status,
  * aria-busy, reserved room) before any script runs, from the same data the page's script uses.
  */
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { FIGURE_NAMES } from '../../src/figures/names.ts';
 import { placeholderMarkup } from '../../src/figures/places.ts';
-import { articleHtml, writePlaceholders } from '../../vite-plugins/article-html.ts';
+import { articleHtml } from '../../vite-plugins/article-html.ts';
+import { equationRow } from '../../vite-plugins/equation-rows.ts';
+import { writePlaceholders } from '../../vite-plugins/figure-places.ts';
 
 /** index.html through the article plugin's transform, as `vite build` and `vite` serve it. */
 function builtArticle(): string {
@@ -87,5 +89,44 @@ describe('the article plugin writes every placeholder into the HTML', () => {
       '<div class="figure" role="img" data-figure="lab"></div>',
     ])
       expect(writePlaceholders(html)).toBe(html);
+  });
+});
+
+describe('the article plugin writes every display equation as its row', () => {
+  it('puts each in a labelled scroll box beside its number, the \\tag of its TeX, kept in the MathML', () => {
+    const html = builtArticle();
+    const sections = join(import.meta.dirname, '..', '..', 'src', 'article', 'sections');
+    const tex = readdirSync(sections)
+      .filter((f) => f.endsWith('.html'))
+      .sort()
+      .map((f) => readFileSync(join(sections, f), 'utf8'))
+      .join('\n');
+    const displays = [...tex.matchAll(/\\\[([\s\S]+?)\\\]/g)].map(
+      (m) => /\\tag\{([^}]*)\}/.exec(m[1] ?? '')?.[1],
+    );
+    // Each row's text runs to the next row: its label, its number and its MathML come first in it.
+    const rows = html
+      .split('<span class="equation"><span class="katex-display" role="group" aria-label="')
+      .slice(1)
+      .map((row) => ({
+        label: row.slice(0, row.indexOf('"')),
+        number: /<span class="equation-number" aria-hidden="true">([^<]*)<\/span><\/span>/.exec(row)?.[1],
+        mathml: row.slice(0, row.indexOf('</math>')),
+      }));
+    expect(displays.length).toBeGreaterThan(15);
+    expect(rows.length).toBe(displays.length);
+    expect(html).not.toContain('katex-tag');
+    rows.forEach(({ label, number, mathml }, k) => {
+      const tag = displays[k];
+      expect(number).toBe(tag === undefined ? undefined : `(${tag})`);
+      expect(label).toBe(
+        `${tag === undefined ? 'Equation' : `Equation (${tag})`} (scrolls sideways when wider than the screen)`,
+      );
+      if (tag !== undefined) expect(mathml).toContain(`<mtext>(${tag})</mtext>`);
+    });
+  });
+
+  it('fails the build on TeX it cannot typeset', () => {
+    expect(() => equationRow('\\frac{1}{')).toThrow();
   });
 });

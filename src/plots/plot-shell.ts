@@ -3,6 +3,7 @@ import type { Layout, PlotlyStatic, Trace } from 'plotly.js/lib/core';
 import type { FigureView } from '../figures/contract.ts';
 import { errorMessage } from '../ui/format.ts';
 import { figureShell, updatingMark, type FigureShell } from '../ui/figure-shell.ts';
+import { sliderHeld } from '../ui/held.ts';
 import { showMessage } from '../ui/message.ts';
 import { createRedrawRunner, type Pacing } from './redraw-runner.ts';
 import { compactLayout, compactTraces, COMPACT_BELOW } from './plot-layout.ts';
@@ -13,10 +14,10 @@ import './beyond.css';
 /** The pacing of an expensive figure's redraws during a drag: after the control settles, marked meanwhile. */
 export function settlePacing(mark: (on: boolean) => void): Pacing {
   // Figure 5's WebGL surface, the distance sweep and the best-factor curves each cost one long frame or
-  // more, so during a drag they wait until the control settles (no input for 150 ms) and are marked as
-  // updating meanwhile (updatingMark). The cheap views (the spheres, the readouts, the small 2-D plots)
-  // follow the drag live.
-  return { quietMs: 150, maxWaitMs: Infinity, onWaiting: mark };
+  // more, so during a drag (from its first input, when a slider is held) they wait until the control
+  // settles (no input for 150 ms) and are marked as updating meanwhile (updatingMark). The cheap views
+  // (the spheres, the readouts, the small 2-D plots) follow the drag live.
+  return { quietMs: 150, maxWaitMs: Infinity, onWaiting: mark, held: sliderHeld };
 }
 
 /** A plot figure's elements: the graph divs, a status line for slow work, and the caption. */

@@ -3,7 +3,8 @@
  * any number of requests become one more draw, which reads the newest state when it starts. So a dragged
  * slider never queues a backlog of stale Plotly updates. With `pacing`, the draws of a drag (requests
  * closer than `quietMs` to the previous one or to the end of the last draw) also wait for a pause, at
- * most `maxWaitMs` after the last draw (Infinity: until the drag settles), so that a slow plot leaves the
+ * most `maxWaitMs` after the last draw (Infinity: until the drag settles; a request while `held` says a
+ * slider is held is one of a drag's too, the first included), so that a slow plot leaves the
  * frames in between to other views; `onWaiting` hears when such a wait starts and when the draw that
  * ends it is done (the figure marks itself as updating meanwhile).
  */
@@ -19,6 +20,8 @@ export interface RedrawRunner {
 export interface Pacing {
   quietMs: number;
   maxWaitMs: number;
+  /** Whether a control is held (a slider under the pointer): a request then is part of a drag. */
+  held?: () => boolean;
   /** Called with true when a draw is held back for a pause, and with false once no draw is pending. */
   onWaiting?: (waiting: boolean) => void;
   now?: () => number;
@@ -51,9 +54,9 @@ export function createRedrawRunner(
     while (pacing && !disposed) {
       const t = now(),
         quiet = t - lastRequest,
-        since = t - lastDraw;
-      if (quiet >= pacing.quietMs || since >= pacing.maxWaitMs) break;
-      await sleep(Math.min(pacing.quietMs - quiet, pacing.maxWaitMs - since));
+        left = Number.isFinite(pacing.maxWaitMs) ? pacing.maxWaitMs - (t - lastDraw) : Infinity;
+      if (quiet >= pacing.quietMs || left <= 0) break;
+      await sleep(Math.min(pacing.quietMs - quiet, left));
     }
   };
   const loop = async () => {
@@ -81,9 +84,10 @@ export function createRedrawRunner(
     request() {
       if (disposed) return;
       const t = now();
-      // Part of a drag: close to the previous request, or to the end of the last draw (input that queued
-      // up while a draw held the main thread arrives just after it).
-      if (pacing && (t - lastRequest < pacing.quietMs || busy || t - lastDraw < pacing.quietMs)) burst = true;
+      // Part of a drag: made while a slider is held, close to the previous request, or close to the end of
+      // the last draw (input that queued up while a draw held the main thread arrives just after it).
+      const near = (at: number) => t - at < (pacing?.quietMs ?? 0);
+      if (pacing && (pacing.held?.() === true || busy || near(lastRequest) || near(lastDraw))) burst = true;
       if (burst && !waiting) {
         waiting = true;
         pacing?.onWaiting?.(true);

@@ -14,6 +14,7 @@ import {
 } from '../state/params.ts';
 import type { Store } from '../state/store.ts';
 import { decade, fromPosition, niceDown, niceUp, POSITIONS, toPosition, type LogRange } from './log-scale.ts';
+import { reportHolds } from './held.ts';
 
 let uid = 0;
 
@@ -61,6 +62,7 @@ function slider(
 ): { range: HTMLInputElement; show: (v: number) => void } {
   const range = document.createElement('input');
   range.type = 'range';
+  reportHolds(range);
   const set = (v: number) => store.set({ [name]: Math.min(p.max, Math.max(p.min, v)) });
   if (p.log === undefined) {
     range.min = String(p.min);

@@ -198,12 +198,15 @@ async function drag(site: string, context: BrowserContext) {
         drawnAt = performance.now();
       });
       const start = performance.now();
+      // A drag starts with the pointer going down on the slider and ends with its release.
+      slider.dispatchEvent(new PointerEvent('pointerdown', { bubbles: true }));
       while (performance.now() - start < dragMs) {
         pos = (pos + 2) % 1000;
         slider.value = String(pos);
         slider.dispatchEvent(new Event('input', { bubbles: true }));
         await new Promise((res) => setTimeout(res, 16));
       }
+      slider.dispatchEvent(new PointerEvent('pointerup', { bubbles: true }));
       const r = Number(box?.value);
       const end = performance.now();
       const duringDrag = draws;

@@ -57,6 +57,8 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
         await new Promise((res) => setTimeout(res, 50));
       }
     };
+    // A drag starts with the pointer going down on the slider and ends with its release.
+    slider.dispatchEvent(new PointerEvent('pointerdown', { bubbles: true }));
     for (let k = 0; k < 40; k++) {
       pos += 2;
       slider.value = String(pos);
@@ -65,6 +67,7 @@ it('Figure 5 after a drag of r is marked as updating meanwhile, then equals a fr
       // however late a loaded machine runs the timer, so the runner knows it for a drag.
       if (k % 2 === 1 && k < 39) await new Promise((res) => setTimeout(res, 16));
     }
+    slider.dispatchEvent(new PointerEvent('pointerup', { bubbles: true }));
     // Figure 5 waits for the control to settle, so the final draw comes after this.
     const r = Number(box.value);
     // Let the control settle (150 ms without input) before looking for the final draw.

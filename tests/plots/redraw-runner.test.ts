@@ -90,6 +90,37 @@ describe('createRedrawRunner (busy flag merging requests)', () => {
     expect(drawsAt.at(-1)).toBe(5000);
   });
 
+  it('with pacing, holds even the first request while a slider is held, until the requests pause', async () => {
+    let t = 1000,
+      held = true;
+    const drawsAt: number[] = [];
+    const waiting: boolean[] = [];
+    const runner = createRedrawRunner(
+      () => Promise.resolve(void drawsAt.push(t)),
+      () => {},
+      {
+        quietMs: 150,
+        maxWaitMs: Infinity,
+        held: () => held,
+        onWaiting: (w) => waiting.push(w),
+        now: () => t,
+        sleep: (ms) => {
+          t += ms;
+          return Promise.resolve();
+        },
+      },
+    );
+    runner.request();
+    await runner.idle();
+    expect(drawsAt).toEqual([1150]);
+    expect(waiting).toEqual([true, false]);
+    held = false;
+    t = 5000;
+    runner.request();
+    await runner.idle();
+    expect(drawsAt.at(-1)).toBe(5000);
+  });
+
   it('with maxWaitMs Infinity, a drag draws once, after it settles, and says it is waiting meanwhile', async () => {
     let t = 0;
     const drawsAt: number[] = [];

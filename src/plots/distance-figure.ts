@@ -20,7 +20,7 @@ import {
 } from './distance-data.ts';
 import { COLORBAR, COLORSCALE, extremeMarker, heatmapLayout, Z_RANGE } from './figure5-traces.ts';
 import { createRedrawRunner } from './redraw-runner.ts';
-import { loadPlotly, plotColors, purgePlot, type PlotColors } from './plotly.ts';
+import { loadPlotlyHeatmap, plotColors, purgePlot, type PlotColors } from './plotly.ts';
 import { fmt } from '../ui/format.ts';
 
 /** The settings that change the sweeps (the others change only what is drawn over them). */
@@ -203,7 +203,7 @@ export const mountDistance: MountFigure = async (root, store): Promise<FigureVie
     revision = 0,
     sweeping = false,
     failed = false;
-  const load = async () => (Plotly ??= await loadPlotly());
+  const load = async () => (Plotly ??= await loadPlotlyHeatmap());
 
   const drawSweep = async () => {
     const P = await load();

@@ -23,7 +23,14 @@ import { createRedrawRunner } from './redraw-runner.ts';
 import { hasWebGL } from '../ui/webgl.ts';
 // Plotly's WebGL scene draws on the next animation frame, after Plotly.react resolves (none comes off screen).
 import { nextFrame } from '../ui/next-frame.ts';
-import { keepRestorable, loadPlotly, loadPlotly3d, plotConfig, plotColors, purgePlot } from './plotly.ts';
+import {
+  keepRestorable,
+  loadPlotly3d,
+  loadPlotlyHeatmap,
+  plotConfig,
+  plotColors,
+  purgePlot,
+} from './plotly.ts';
 import { compactLayout, compactTraces } from './plot-layout.ts';
 import { isCompact, plotShell, settlePacing } from './plot-shell.ts';
 import {
@@ -166,7 +173,7 @@ function figure5Drawing(ui: Figure5Shell, store: Store, kindOf: (s: Readonly<Sta
       const data = dataFor(p, d.marker);
       const computeMs = performance.now() - t0;
       const colors = plotColors(ui.figure);
-      Plotly = kind === 'surface' ? await loadPlotly3d() : (Plotly ?? (await loadPlotly()));
+      Plotly = kind === 'surface' ? await loadPlotly3d() : await loadPlotlyHeatmap();
       // Switching views frees the other view's WebGL context at once.
       if (drawnKind !== null && drawnKind !== kind) purgePlot(Plotly, ui.gd);
       drawnNarrow = d.isNarrow();

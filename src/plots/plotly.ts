@@ -1,18 +1,28 @@
 /**
  * Plotly for the plots, loaded lazily so the spheres draw first: the site's one Plotly (plotly-bundle.ts:
- * scatter, heatmap, contour), with the 3-D surface registered into it only when Figure 5 draws one. Also
- * one shared configuration, the freeing of a graph div's WebGL contexts, and keeping them restorable after a
- * loss.
+ * the core and its scatter), with the heatmap and contour traces, or the 3-D surface, registered into it
+ * only when a figure draws one. Also one shared configuration, the freeing of a graph div's WebGL contexts,
+ * and keeping them restorable after a loss.
  */
 import type { PlotlyStatic } from 'plotly.js/lib/core';
 
 let loading: Promise<PlotlyStatic> | null = null,
+  loadingHeatmap: Promise<PlotlyStatic> | null = null,
   loading3d: Promise<PlotlyStatic> | null = null;
 
-/** The Plotly bundle (the 2-D traces), imported on first use and shared by the page. */
+/** The Plotly bundle (the core and its scatter: the curves), imported on first use and shared by the page. */
 export function loadPlotly(): Promise<PlotlyStatic> {
   loading ??= import('./plotly-bundle.ts').then((m) => m.default);
   return loading;
+}
+
+/** The same Plotly with the heatmap and contour traces registered too (the 2-D maps). */
+export function loadPlotlyHeatmap(): Promise<PlotlyStatic> {
+  loadingHeatmap ??= Promise.all([loadPlotly(), import('./heatmap-traces.ts')]).then(([P, m]) => {
+    P.register(m.default);
+    return P;
+  });
+  return loadingHeatmap;
 }
 
 /** The same Plotly with the 3-D surface trace registered too (Figure 5's 3-D view). */

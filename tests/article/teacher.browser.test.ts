@@ -43,7 +43,7 @@ function onScreen(page: Page) {
 }
 
 describe('a teacher reading the article', () => {
-  it('sees every figure place with its title, a status and its room, and every equation numbered, at first paint, before any script runs', async ({
+  it('sees every figure place with its title, a status and its room, every equation numbered and an ellipsis for each number to come, at first paint, before any script runs', async ({
     page,
   }) => {
     // What the first paint shows is the HTML and CSS alone: the page's module script is held back.
@@ -56,6 +56,14 @@ describe('a teacher reading the article', () => {
       await page.setViewportSize({ width, height: 800 });
       await page.goto(article());
       expect(await page.locator('script[type="module"]').count()).toBe(0);
+      // A number of the prose not filled in yet shows an ellipsis, not a gap in the sentence.
+      const gaps = await page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('output[data-live], .scrub')]
+          .filter((el) => el.textContent === '' && getComputedStyle(el, '::before').content !== '"…"')
+          .map((el) => el.outerHTML),
+      );
+      expect(gaps).toEqual([]);
+      expect(await page.locator('output[data-live]').count()).toBeGreaterThan(10);
       // The equations too are in their rows with their numbers: nothing moves when the script runs.
       expect(
         await page.locator('.equation > .katex-display + .equation-number').count(),

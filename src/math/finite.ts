@@ -10,6 +10,8 @@ import { errorSurface, surfaceGrid, type ErrorSurface } from './pixel-error.ts';
 import type { MaxError } from './maxima.ts';
 import { maxPixelError } from './maxima.ts';
 import { bisectWhere } from './minimise.ts';
+import { finiteBound } from './finite-bound.ts';
+import { MaxHeap } from './max-heap.ts';
 import { clampedPow } from './models.ts';
 import { blinnExponentOf, exponent, finite, inRange, integerInRange, sampledExponents } from './validate.ts';
 
@@ -223,12 +225,12 @@ function refine(s: Scene, sign: number, phi0: number, theta0: number, h0: number
 /** Grid cells of a coarse scan kept as starting points for refinement. */
 const STARTS = 4;
 
-/** Samples per side of the blocks the coarse grid is pruned by. */
+/** Samples per side of the blocks the coarse grid's samples are stored in. */
 const BLOCK = 8;
 
 /**
- * The coarse grid of maxPixelErrorFinite: nP × nT samples hP and hT degrees apart, with their sines and
- * cosines, and Y on the blocks (BLOCK × BLOCK samples, bP × bT of them) that were sampled.
+ * The coarse grid of maxPixelErrorFinite: nP × nT samples hP and hT degrees apart, the sines and cosines of
+ * the rows and columns sampled, and Y on the blocks (BLOCK × BLOCK samples, bP × bT of them) sampled.
  */
 interface ScanGrid {
   nP: number;
@@ -251,12 +253,11 @@ function scanGrid(s: Scene): ScanGrid {
     nT = Math.min(2048, Math.ceil(90 / step)) + 1;
   const hP = 180 / (nP - 1),
     hT = 90 / (nT - 1);
-  const cosP = new Float64Array(nP),
-    sinP = new Float64Array(nP),
-    cosT = new Float64Array(nT),
-    sinT = new Float64Array(nT);
-  for (let i = 0; i < nP; i++) [cosP[i], sinP[i]] = [cosDeg(i * hP), sinDeg(i * hP)];
-  for (let j = 0; j < nT; j++) [cosT[j], sinT[j]] = [cosDeg(j * hT), sinDeg(j * hT)];
+  // The sines and cosines are filled in as samples need them (NaN until then): most rows and columns are never sampled.
+  const cosP = new Float64Array(nP).fill(NaN),
+    sinP = new Float64Array(nP).fill(NaN),
+    cosT = new Float64Array(nT).fill(NaN),
+    sinT = new Float64Array(nT).fill(NaN);
   const bP = Math.ceil(nP / BLOCK),
     bT = Math.ceil(nT / BLOCK);
   return { nP, nT, hP, hT, cosP, sinP, cosT, sinT, bP, bT, blocks: new Map() };
@@ -268,163 +269,92 @@ function gridAt(g: ScanGrid, i: number, j: number): number {
   return block ? (block[(j % BLOCK) * BLOCK + (i % BLOCK)] as number) : 0;
 }
 
-/**
- * An upper bound of |Y| over the normals within `delta` radians of N (unit): Y lies between −255(N·H)^n
- * and 255(R·E)^r, and R·E and N·H change by at most G·delta on the way, G following from the rates at
- * which E and L turn, at most 1/(d − 1) each (NOTES.md, "Finite eyes and lights"). 0 where the eye sees none
- * of them (or the cut-off removes them all).
- */
-function blockBound(s: Scene, nx: number, ny: number, nz: number, delta: number): number {
-  const kE = s.eyeInf ? 0 : 1 / (s.eyeDist - 1),
-    kL = s.lightInf ? 0 : 1 / (s.lightDist - 1);
-  let ex = 0,
-    ey = 0,
-    ez = 1,
-    lx = s.ldx,
-    ly = 0,
-    lz = s.ldz;
-  if (!s.eyeInf) {
-    const k = 1 / Math.sqrt(nx * nx + ny * ny + (s.eyeDist - nz) ** 2);
-    ex = -nx * k;
-    ey = -ny * k;
-    ez = (s.eyeDist - nz) * k;
-  }
-  if (!s.lightInf) {
-    const px = s.lightDist * s.ldx - nx,
-      pz = s.lightDist * s.ldz - nz;
-    const k = 1 / Math.sqrt(px * px + ny * ny + pz * pz);
-    lx = px * k;
-    ly = -ny * k;
-    lz = pz * k;
-  }
-  const en = nx * ex + ny * ey + nz * ez,
-    nl = nx * lx + ny * ly + nz * lz;
-  if (en + (1 + kE) * delta < 0 || (s.cutoff && nl + (1 + kL) * delta <= 0)) return 0;
-  const re = 2 * en * nl - (lx * ex + ly * ey + lz * ez) + (4 + 3 * (kE + kL)) * delta;
-  const sLen = Math.sqrt((lx + ex) ** 2 + (ly + ey) ** 2 + (lz + ez) ** 2),
-    sMin = sLen - (kE + kL) * delta;
-  const nh = sMin > 0 ? (nl + en) / sLen + (1 + (kE + kL) / sMin) * delta : 1;
-  return 255 * Math.max(clampedPow(Math.min(1, re), s.r), clampedPow(Math.min(1, nh), s.n));
-}
-
 /** The normal at the centre of a square of samples and the radius about it (squareCentre), as plain numbers. */
 const CENTRE = new Float64Array(4);
 
 /**
- * The centre's normal [nx, ny, nz] and delta of the size × size samples from (i, j) (clipped to the grid), in
- * CENTRE (overwritten by the next call): each sample lies within (size − 1)/2 steps of the centre in φ and in θ,
- * so within delta radians of its normal (ds² = dθ² + sin²θ dφ² ≤ dθ² + dφ²); a square cut short by the
- * grid's edge, within as much of its clipped centre.
+ * The centre's normal [nx, ny, nz] and delta of the size × size samples from (i, j), clipped to the grid, in
+ * CENTRE (overwritten by the next call): each sample lies within half the clipped square's extent of its
+ * centre in φ and in θ, so within delta radians of its normal (ds² = dθ² + sin²θ dφ² ≤ dθ² + dφ²).
  */
 function squareCentre(g: ScanGrid, i: number, j: number, size: number): Float64Array {
-  const t = Math.min(g.nT - 1, j + (size - 1) / 2) * g.hT * DEG,
-    p = Math.min(g.nP - 1, i + (size - 1) / 2) * g.hP * DEG,
+  const i1 = Math.min(g.nP - 1, i + size - 1),
+    j1 = Math.min(g.nT - 1, j + size - 1);
+  const t = ((j + j1) / 2) * g.hT * DEG,
+    p = ((i + i1) / 2) * g.hP * DEG,
     st = Math.sin(t);
   CENTRE[0] = -st * Math.cos(p);
   CENTRE[1] = Math.cos(t);
   CENTRE[2] = st * Math.sin(p);
-  CENTRE[3] = (Math.sqrt(g.hP * g.hP + g.hT * g.hT) * (size - 1) * DEG) / 2;
+  const dP = (i1 - i) * g.hP,
+    dT = (j1 - j) * g.hT;
+  CENTRE[3] = (Math.sqrt(dP * dP + dT * dT) * DEG) / 2;
   return CENTRE;
 }
 
-/** blockBound of the size × size samples from grid sample (i, j). */
+/** finiteBound of the size × size samples from grid sample (i, j). */
 function squareBound(s: Scene, g: ScanGrid, i: number, j: number, size: number): number {
   const c = squareCentre(g, i, j, size);
-  return blockBound(s, c[0] as number, c[1] as number, c[2] as number, c[3] as number);
+  return finiteBound(s, c[0] as number, c[1] as number, c[2] as number, c[3] as number);
 }
 
-/**
- * blockBound of every block, by block index (k = bj·bP + bi), and `seed`, the largest |Y| at the blocks'
- * centres (a |Y| attained, so at most the largest: blocks bounded below half of it need no samples).
- */
-function blockBounds(s: Scene, g: ScanGrid): { bound: Float64Array; seed: number } {
-  const bound = new Float64Array(g.bP * g.bT);
-  let seed = 0;
-  for (let bj = 0; bj < g.bT; bj++) {
-    for (let bi = 0; bi < g.bP; bi++) {
-      const c = squareCentre(g, bi * BLOCK, bj * BLOCK, BLOCK);
-      const nx = c[0] as number,
-        ny = c[1] as number,
-        nz = c[2] as number;
-      const b = blockBound(s, nx, ny, nz, c[3] as number);
-      bound[bj * g.bP + bi] = b;
-      if (b > seed) seed = Math.max(seed, Math.abs(sceneY(s, nx, ny, nz)));
-    }
-  }
-  return { bound, seed };
-}
-
-/** |Y| below this is taken as 0: a block whose bound is smaller is not sampled. */
+/** |Y| below this is taken as 0: a square whose bound is smaller is not sampled. */
 const NEGLIGIBLE = 1e-12;
 
-/** How many samples sampleSquare has taken since the count was last reset. */
-const SAMPLED = { count: 0 };
-
-/** Samples per side of the smallest square bounded before it is sampled: a block's quarters are bounded, then theirs. */
+/** Samples per side of the smallest square bounded before it is sampled. */
 const LEAF = 2;
 
 /**
- * Samples Y on the grid's blocks in falling order of blockBound, skipping the blocks whose bound is below
- * half the largest |Y| sampled so far (or NEGLIGIBLE), and all of them once a sample reaches 255, the
- * largest |Y| there is; within a block, a quarter (down to LEAF × LEAF samples) whose own, tighter bound
- * is below that is skipped too (its samples left at 0, as in a skipped block). A grid a quarter of the lobe's
- * width apart samples each peak within a few per cent of its value, so no skipped sample could start the
- * winning refinement.
+ * Samples Y on the grid by branch and bound: squares (from one covering the grid, a power of two samples a
+ * side) are taken in falling order of finiteBound and split into quarters down to LEAF × LEAF samples, which
+ * are sampled; it stops once the largest bound left is below half the largest |Y| known (`seed`, a |Y|
+ * attained, or a sample's) or NEGLIGIBLE, or a sample reaches 255, the largest |Y| there is. Samples not
+ * taken are left at 0 (gridAt). A grid a quarter of the lobe's width apart samples each peak within a few
+ * per cent of its value, so no skipped sample could start the winning refinement.
  */
-function sampleBlocks(s: Scene, g: ScanGrid): void {
-  const { bound, seed } = blockBounds(s, g);
-  const order: number[] = [];
-  const least = Math.max(NEGLIGIBLE, seed / 2);
-  for (let k = 0; k < bound.length; k++) if ((bound[k] as number) >= least) order.push(k);
-  order.sort((a, b) => (bound[b] as number) - (bound[a] as number));
-  let largest = 0;
-  const block = new Float64Array(BLOCK * BLOCK);
-  for (const k of order) {
-    if ((bound[k] as number) < Math.max(largest, seed) / 2 || largest >= 255) break;
-    const i0 = (k % g.bP) * BLOCK,
-      j0 = Math.floor(k / g.bP) * BLOCK;
-    block.fill(0);
-    SAMPLED.count = 0;
-    largest = sampleSquare(s, g, block, i0, j0, BLOCK, largest, seed);
-    // A block whose every quarter was skipped is all 0, as a block not sampled: it is not kept.
-    if (SAMPLED.count > 0) g.blocks.set(k, block.slice());
-  }
-}
-
-/**
- * Samples the size × size square from grid sample (i, j) into its block (clipped to the grid), or, above
- * LEAF, each of its quarters whose squareBound reaches half of `largest` and of `seed` (blockBounds), and
- * NEGLIGIBLE; returns the largest |Y| sampled so far.
- */
-function sampleSquare(
-  s: Scene,
-  g: ScanGrid,
-  block: Float64Array,
-  i: number,
-  j: number,
-  size: number,
-  largest: number,
-  seed: number,
-): number {
-  if (size > LEAF) {
-    const half = size / 2;
+function sampleBestFirst(s: Scene, g: ScanGrid, seed: number): void {
+  let size = LEAF;
+  while (size < g.nP || size < g.nT) size *= 2;
+  const heap = new MaxHeap(),
+    top = new Int32Array(3);
+  heap.push(squareBound(s, g, 0, 0, size), 0, 0, size);
+  let largest = seed;
+  while (heap.size > 0 && largest < 255) {
+    const least = Math.max(NEGLIGIBLE, largest / 2);
+    if (heap.topKey() < least) break;
+    heap.pop(top);
+    const i = top[0] as number,
+      j = top[1] as number,
+      half = (top[2] as number) / 2;
+    if (2 * half === LEAF) {
+      largest = Math.max(largest, sampleLeaf(s, g, i, j));
+      continue;
+    }
     for (let q = 0; q < 4; q++) {
       const qi = i + (q & 1) * half,
         qj = j + (q >> 1) * half;
       if (qi >= g.nP || qj >= g.nT) continue;
       const b = squareBound(s, g, qi, qj, half);
-      if (b >= NEGLIGIBLE && b >= Math.max(largest, seed) / 2) {
-        largest = sampleSquare(s, g, block, qi, qj, half, largest, seed);
-      }
+      if (b >= least) heap.push(b, qi, qj, half);
     }
-    return largest;
   }
+}
+
+/** Samples the LEAF × LEAF square from grid sample (i, j) (clipped to the grid) into its block; returns its largest |Y|. */
+function sampleLeaf(s: Scene, g: ScanGrid, i: number, j: number): number {
+  const k = Math.floor(j / BLOCK) * g.bP + Math.floor(i / BLOCK);
+  let block = g.blocks.get(k);
+  if (!block) g.blocks.set(k, (block = new Float64Array(BLOCK * BLOCK)));
   const { cosP, sinP, cosT, sinT } = g;
-  SAMPLED.count++;
-  for (let jj = j; jj < Math.min(g.nT, j + size); jj++) {
+  let largest = 0;
+  for (let ii = i; ii < Math.min(g.nP, i + LEAF); ii++) {
+    if (Number.isNaN(cosP[ii])) [cosP[ii], sinP[ii]] = [cosDeg(ii * g.hP), sinDeg(ii * g.hP)];
+  }
+  for (let jj = j; jj < Math.min(g.nT, j + LEAF); jj++) {
+    if (Number.isNaN(cosT[jj])) [cosT[jj], sinT[jj]] = [cosDeg(jj * g.hT), sinDeg(jj * g.hT)];
     const st = sinT[jj] as number,
       ct = cosT[jj] as number;
-    for (let ii = i; ii < Math.min(g.nP, i + size); ii++) {
+    for (let ii = i; ii < Math.min(g.nP, i + LEAF); ii++) {
       const y = sceneY(s, 0 - st * (cosP[ii] as number), ct, st * (sinP[ii] as number));
       block[(jj % BLOCK) * BLOCK + (ii % BLOCK)] = y;
       largest = Math.max(largest, Math.abs(y));
@@ -445,7 +375,7 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   sampledExponents(s.r, options.f ?? 4);
   if (s.r === 0) return { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
   const g = scanGrid(s);
-  sampleBlocks(s, g);
+  sampleBestFirst(s, g, 0);
   let best: MaxError = { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
   for (const sign of [1, -1]) {
     for (const [i, j] of localExtremes(g, sign)) {

@@ -65,14 +65,21 @@ describe('maxPixelErrorFinite against the full-grid search it replaced', () => {
     );
   }, 600_000);
 
-  it('gives the same sweep over distance at r = 200, f = 16 (the narrow lobes the block bound prunes most)', () => {
-    for (const vary of ['eye', 'light'] as const) {
-      const o = { leDeg: 90, r: 200, f: 16, vary, count: 6 };
+  it('gives the same sweep over distance at r = 200 and 1000, f = 16 (the narrow lobes the bound prunes most)', () => {
+    for (const [leDeg, r, vary, cutoff] of [
+      [90, 200, 'eye', false],
+      [90, 200, 'light', false],
+      [170, 1000, 'eye', false],
+      [0, 1000, 'light', true],
+    ] as const) {
+      const o = { leDeg, r, f: 16, vary, count: 6, cutoff };
       const a = maxErrorAgainstDistance(o),
         b = sweepRef(o);
+      // As expectSameExtreme: 1e-7 relative, or absolute below 1 pixel (|Y| below 1e-12 is taken as 0).
       for (let k = 0; k < 6; k++) {
-        expect(Math.abs((a.value[k] as number) - (b.value[k] as number))).toBeLessThanOrEqual(
-          1e-7 * Math.abs(b.value[k] as number),
+        const want = b.value[k] as number;
+        expect(Math.abs((a.value[k] as number) - want), `${JSON.stringify(o)} [${k}]`).toBeLessThanOrEqual(
+          1e-7 * Math.max(1, Math.abs(want)),
         );
       }
     }

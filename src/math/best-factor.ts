@@ -99,13 +99,18 @@ function bestForMax(leDeg: number, r: number): BestFactor {
 
 /**
  * The 'rms' metric: the zero of d(∫ Y² dΩ)/d log f by safeguarded Newton steps over factorRange (the RMS is
- * unimodal in f, tested), on one rule fine enough for f = 16.
+ * unimodal in f, tested), on one rule fine enough for f = 16, from a guess near the optimum.
  */
 function bestForRms(leDeg: number, r: number): BestFactor {
-  const nodes = rmsNodes(leDeg, r, F_RANGE[1] * r);
-  const [lo, hi] = factorRange(leDeg).map(Math.log) as [number, number];
-  const f = Math.exp(minimiseBySlope((x) => rmsSlopes(nodes, r, x), lo, hi, 1e-9));
-  return { f, error: rmsOnNodes(nodes, f * r), fLow: f, fHigh: f };
+  const range = factorRange(leDeg);
+  const nodes = rmsNodes(leDeg, r, range[1] * r, range[0] * r);
+  const [lo, hi] = range.map(Math.log) as [number, number];
+  // The guess: the large-r 'max' optimum 4cos([L,E]/2), at least 1, raised for small r (measured within
+  // a factor of 2 of the RMS optimum over [L,E] and r; Newton's steps do the rest).
+  const guess = Math.log(Math.max(1, bestFactorLimit(leDeg).f) * (1 + 1 / r));
+  const { x, at } = minimiseBySlope((t) => rmsSlopes(nodes, r, t), lo, hi, 1e-9, guess);
+  const f = Math.exp(x);
+  return { f, error: Math.sqrt(at.s / (2 * Math.PI)), fLow: f, fHigh: f };
 }
 
 /** The f minimising the largest |Y| ('max', Table 3's measure) or the RMS of Y ('rms'), and that error. */

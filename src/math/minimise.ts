@@ -231,27 +231,42 @@ export interface Slopes {
   d2s: number;
 }
 
-/** The x in [lo, hi] minimising a smooth unimodal g given with its derivatives, to |Δx| ≤ tol. */
-export function minimiseBySlope(g: (x: number) => Slopes, lo: number, hi: number, tol: number): number {
-  // An end when g rises from lo or falls to hi, else the zero of g′ by Newton steps kept inside the bracket
-  // where g′ changes sign (bisection when a step leaves it or g″ ≤ 0).
-  const atLo = g(lo);
-  if (atLo.ds >= 0) return lo;
-  const atHi = g(hi);
-  if (atHi.ds <= 0) return hi;
+/** The x in [lo, hi] minimising a smooth unimodal g given with its derivatives, to |Δx| ≤ tol, and g there. */
+export function minimiseBySlope(
+  g: (x: number) => Slopes,
+  lo: number,
+  hi: number,
+  tol: number,
+  guess = (lo + hi) / 2,
+): { x: number; at: Slopes } {
+  // Newton steps from the guess, kept inside the bracket where g′ changes sign (bisection when a step
+  // leaves it or g″ ≤ 0). Until a point is seen on one side, that side's end of [lo, hi] stands in for it
+  // (g′ < 0 left of the minimum and > 0 right of it, g being unimodal); a step past such an end checks
+  // it: the end is the answer when g rises from lo (falls to hi). The x returned is the last one
+  // evaluated, within tol of the next step.
   let a = lo,
-    b = hi;
-  // The secant of g′ across the bracket as the first guess.
-  let x = a - (atLo.ds * (b - a)) / (atHi.ds - atLo.ds);
-  for (let it = 0; it < 100; it++) {
+    b = hi,
+    seenA = false,
+    seenB = false;
+  let x = Math.min(hi, Math.max(lo, guess));
+  for (let it = 0; ; it++) {
     const v = g(x);
-    if (v.ds < 0) a = x;
-    else b = x;
+    if (v.ds === 0) return { x, at: v };
+    if (v.ds < 0) [a, seenA] = [x, true];
+    else [b, seenB] = [x, true];
     const newton = v.d2s > 0 ? x - v.ds / v.d2s : NaN;
+    if (!seenA && newton <= lo) {
+      const end = g(lo);
+      if (end.ds >= 0) return { x: lo, at: end };
+      seenA = true;
+    }
+    if (!seenB && newton >= hi) {
+      const end = g(hi);
+      if (end.ds <= 0) return { x: hi, at: end };
+      seenB = true;
+    }
     const next = newton > a && newton < b ? newton : (a + b) / 2;
-    const done = Math.abs(next - x) <= tol || b - a <= tol;
+    if (Math.abs(next - x) <= tol || b - a <= tol || it >= 100) return { x, at: v };
     x = next;
-    if (done) break;
   }
-  return x;
 }

@@ -61,15 +61,55 @@ export interface RmsNodes {
   logNh: Float64Array;
 }
 
-/** The θ in (0, π/2) where R·E = 0 on the meridian at φ (R·E = 2 sin²θ sin φ·A − cos a), if any. */
-function reKinkTheta(lx: number, lz: number, cp: number, sp: number): number[] {
+/** The θ in (0, π/2) where R·E = 0 on the meridian at φ (R·E = 2 sin²θ sin φ·A − cos a), or NaN if none. */
+function reKinkTheta(lx: number, lz: number, cp: number, sp: number): number {
   const q = lz / (2 * sp * (-cp * lx + sp * lz));
-  return q > 0 && q < 1 ? [Math.asin(Math.sqrt(q))] : [];
+  return q > 0 && q < 1 ? Math.asin(Math.sqrt(q)) : NaN;
+}
+
+/** The θ rule on [0, π/2] graded on the lobe width w, split at an R·E kink (NaN: none): sin θ and the weights. */
+function thetaRule(w: number, kink: number): { st: Float64Array; w: Float64Array } {
+  const tx: number[] = [],
+    tw: number[] = [];
+  nodes(breaks(0, Math.PI / 2, Math.PI / 2, w, Number.isNaN(kink) ? [0] : [0, kink]), tx, tw);
+  return { st: Float64Array.from(tx, Math.sin), w: Float64Array.from(tw) };
+}
+
+/** RmsNodes being filled: its arrays grown by doubling, `count` of their entries used. */
+class NodeBuffer {
+  w = new Float64Array(1 << 14);
+  a = new Float64Array(1 << 14);
+  logNh = new Float64Array(1 << 14);
+  count = 0;
+
+  /** Appends a node. */
+  push(w: number, a: number, logNh: number): void {
+    if (this.count === this.w.length) {
+      const grow = (x: Float64Array) => {
+        const y = new Float64Array(2 * x.length);
+        y.set(x);
+        return y;
+      };
+      [this.w, this.a, this.logNh] = [grow(this.w), grow(this.a), grow(this.logNh)];
+    }
+    this.w[this.count] = w;
+    this.a[this.count] = a;
+    this.logNh[this.count++] = logNh;
+  }
+
+  /** The nodes pushed, as RmsNodes. */
+  done(): RmsNodes {
+    const n = this.count;
+    return { w: this.w.slice(0, n), a: this.a.slice(0, n), logNh: this.logNh.slice(0, n) };
+  }
 }
 
 /** The nodes of ∫ Y² dΩ at [L,E] = leDeg for R.E exponent r, graded on the N.H exponents up to nMax. */
-export function rmsNodes(leDeg: number, r: number, nMax: number): RmsNodes {
-  // r is checked by the caller. The nodes are shared over f by bestFactor.
+export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsNodes {
+  // r is checked by the caller. The nodes are shared over f by bestFactor, which passes the least N.H
+  // exponent it uses as nMin: a node where both terms vanish for every n ≥ nMin (R·E^r = 0, and N·H ≤ 0
+  // or (N·H)^nMin negligible, below 1e-30) adds nothing to ∫ Y² or its slopes and is left out. With
+  // nMin = 0 every node is kept ((N·H)^0 = 1 everywhere).
   const lx = 0 - sinDeg(leDeg),
     lz = cosDeg(leDeg),
     hx = 0 - sinDeg(leDeg / 2),
@@ -77,34 +117,35 @@ export function rmsNodes(leDeg: number, r: number, nMax: number): RmsNodes {
   const w = lobeWidth(nMax, r);
   const phiH = (90 - leDeg / 2) * DEG;
   const phiKinks = [phiH + Math.PI / 2, (45 - leDeg / 2) * DEG, (135 - leDeg / 2) * DEG, 0, Math.PI];
+  const dropBelow = nMin > 0 ? negligibleBelow(nMin) : -Infinity,
+    reCut = r > 0 ? negligibleBelow(r) : -Infinity;
   const px: number[] = [],
-    pw: number[] = [],
-    tx: number[] = [],
-    tw: number[] = [];
-  const ws: number[] = [],
-    as: number[] = [],
-    nhs: number[] = [];
+    pw: number[] = [];
   nodes(breaks(0, Math.PI, phiH, w, phiKinks), px, pw);
+  // θ ∈ [0, π/2] only: Y is even in N_y = cos θ (weights doubled); the pole θ = 0 is N·H = 0. The rows
+  // without an R·E kink share one θ rule.
+  const shared = thetaRule(w, NaN),
+    out = new NodeBuffer();
   for (let i = 0; i < px.length; i++) {
     const cp = Math.cos(px[i] as number),
-      sp = Math.sin(px[i] as number);
-    tx.length = 0;
-    tw.length = 0;
-    // θ ∈ [0, π/2] only: Y is even in N_y = cos θ (weights doubled); the pole θ = 0 is N·H = 0.
-    nodes(breaks(0, Math.PI / 2, Math.PI / 2, w, [0, ...reKinkTheta(lx, lz, cp, sp)]), tx, tw);
-    for (let j = 0; j < tx.length; j++) {
-      const st = Math.sin(tx[j] as number);
+      sp = Math.sin(px[i] as number),
+      wp = 2 * (pw[i] as number);
+    const kink = reKinkTheta(lx, lz, cp, sp);
+    const rule = Number.isNaN(kink) ? shared : thetaRule(w, kink);
+    for (let j = 0; j < rule.st.length; j++) {
+      const st = rule.st[j] as number;
       const nx = -st * cp,
         nz = st * sp;
       // R·E = 2(N·E)(N·L) − L·E with E = [0, 0, 1]; N·H with H = [−sin(a/2), 0, cos(a/2)], clamped to 1.
+      // (R·E)^r below 1e-30 is taken as 0, as nhTerm takes (N·H)^n.
       const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
         nh = Math.min(1, nx * hx + nz * hz);
-      ws.push(2 * (pw[i] as number) * (tw[j] as number) * st);
-      as.push(255 * clampedPow(re, r));
-      nhs.push(nh > 0 ? Math.log(nh) : -Infinity);
+      const a = re > reCut ? 255 * clampedPow(re, r) : 0;
+      if (a === 0 && nh <= dropBelow) continue;
+      out.push(wp * (rule.w[j] as number) * st, a, nh > 0 ? Math.log(nh) : -Infinity);
     }
   }
-  return { w: Float64Array.from(ws), a: Float64Array.from(as), logNh: Float64Array.from(nhs) };
+  return out.done();
 }
 
 /** 255·(N·H)^n at a node from its log N·H (0 where negligible, below 1e-30; 1 for n = 0, as clampedPow). */

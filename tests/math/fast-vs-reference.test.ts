@@ -88,7 +88,7 @@ describe('maxPixelErrorFinite against the full-grid search it replaced', () => {
 
 describe("bestFactor 'rms' against the scan and golden section it replaced", () => {
   it('finds the same f (1e-6 relative, the former tolerance in log f) and an RMS no larger', () => {
-    for (const le of [0, 90, 179]) {
+    for (const le of [0, 90, 150, 179, 180]) {
       for (const r of [0.5, 30, 1000]) {
         const a = bestFactor(le, r, 'rms'),
           b = bestFactorRef(le, r, 'rms');

@@ -172,7 +172,8 @@ export function closeBracket(
 ): [number, number] {
   // ga and gb are given. The Illinois variant of regula falsi takes the secant's zero, halving the value
   // kept at an end that stays, so that both ends close in superlinearly (bisection where the secant falls
-  // outside or doubles run out).
+  // outside or doubles run out). Each point is kept tol/2 inside the bracket: once one end is within tol/2
+  // of the zero, the next point lands past it and the bracket closes, instead of the far end creeping in.
   let a = lo,
     b = hi,
     ga = gLo,
@@ -180,6 +181,7 @@ export function closeBracket(
   for (let it = 0, side = 0; it < 200 && b - a > tol; it++) {
     let x = b - (gb * (b - a)) / (gb - ga);
     if (!(x > a && x < b)) x = (a + b) / 2;
+    x = Math.min(b - tol / 2, Math.max(a + tol / 2, x));
     if (x <= a || x >= b) break;
     const gx = g(x);
     if (gx >= 0) {

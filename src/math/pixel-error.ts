@@ -166,7 +166,9 @@ export function surfaceStats(z: ArrayLike<number>): { mean: number; std: number;
     min = Infinity,
     max = -Infinity;
   for (let k = 0; k < z.length; k++) {
-    const v = finite('sample', z[k] as number);
+    const v = z[k] as number;
+    // finite() only where it throws: a call per sample would cost as much as the surface.
+    if (!Number.isFinite(v)) finite('sample', v);
     sum += v;
     if (v < min) min = v;
     if (v > max) max = v;

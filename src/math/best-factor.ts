@@ -6,7 +6,7 @@
  */
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
-import { maxPixelError, meridianAndPlane, nuFromS, type MaxError } from './maxima.ts';
+import { maxPixelError, meridianAndPlane, meridianMax, nuFromS, type MaxError } from './maxima.ts';
 import { argmaxAngle, closeBracket, minimiseBySlope } from './minimise.ts';
 import { rmsNodes, rmsOnNodes, rmsSlopes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
@@ -73,7 +73,9 @@ function crossing(leDeg: number, r: number, lo: number, hi: number): number {
  */
 function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: number): number {
   const cap = level * (1 + 1e-7) + 1e-12;
-  const excess = (f: number) => maxAbs(leDeg, r, f) - cap;
+  // Every f evaluated lies past the crossing (at least 1e-9·hi above lo, the crossing found to 1e-12·hi),
+  // where u ≥ v: |maxPixelError| is u there, and the plane's search is not needed.
+  const excess = (f: number) => meridianMax(leDeg, r, f * r) - cap;
   // At lo the error is `level` itself (bestForMax passes its own minimiser).
   let a = lo,
     ea = level - cap;

@@ -38,18 +38,22 @@ function nearGrazing(n: number): number {
   return p > 0 ? p : Number.MIN_VALUE;
 }
 
+/** maxPixelError's positive candidate without the cut-off: u = max Y⁺ on the meridian through H (n = f·r, checked). */
+export function meridianMax(leDeg: number, r: number, n: number): number {
+  const cb = cosDeg(leDeg / 2),
+    cb2 = cb * cb;
+  const upper = (p: number, s: number) => yMeridian(p, s, cb2, r, n);
+  const up = argmaxAngle(upper, Math.max(n, r, 1));
+  return upper(up.p, up.s);
+}
+
 /** maxPixelError's two candidates without the cut-off: u = max Y⁺ on the meridian, v = −min Y⁻ in the plane. */
 export function meridianAndPlane(leDeg: number, r: number, n: number): { u: number; v: number } {
   // u is on the meridian through H, v in the plane of L and E (NOTES.md, "The best factor"); maxPixelError's
   // extreme is u when u ≥ v, else −v. For inputs already checked (n = f·r).
-  const cb = cosDeg(leDeg / 2),
-    cb2 = cb * cb;
-  const m = Math.max(n, r, 1);
-  const upper = (p: number, s: number) => yMeridian(p, s, cb2, r, n);
   const lower = (p: number, s: number) => yCoplanar(p, s, r, n);
-  const up = argmaxAngle(upper, m),
-    lo = argmaxAngle((p, s) => -lower(p, s), m);
-  return { u: upper(up.p, up.s), v: -lower(lo.p, lo.s) };
+  const lo = argmaxAngle((p, s) => -lower(p, s), Math.max(n, r, 1));
+  return { u: meridianMax(leDeg, r, n), v: -lower(lo.p, lo.s) };
 }
 
 /** Table 3: the signed extreme of Y = 255((R·E)^r − (N·H)^{fr}) of largest magnitude over all normals, with its (φ, θ). */

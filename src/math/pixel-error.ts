@@ -3,6 +3,7 @@
  * error Y = 255((R·E)^r − (N·H)^{fr}) over the normals of the paper's frame, with its surface and statistics.
  */
 import { cosDeg, DEG, sinDeg } from './angles.ts';
+import { negligibleBelow } from './hemisphere.ts';
 import { clampedPow } from './models.ts';
 import { blinnExponentOf, exponent, finite, inRange, integerInRange } from './validate.ts';
 
@@ -94,12 +95,13 @@ export function surfaceGrid(
   return { phiDeg, thetaDeg, z, cosPhi, sinPhi };
 }
 
-/** What every row shares: the light's x and z, the R.E exponent and the cut-off. */
+/** What every row shares: the light's x and z, the R.E exponent, the cut-off, and the R·E below which (R·E)^r < 1e-30. */
 interface RowScene {
   lx: number;
   lz: number;
   r: number;
   cutoff: boolean;
+  reCut: number;
 }
 
 /**
@@ -117,7 +119,7 @@ function errorRow(
   s: RowScene,
 ): void {
   const { cosPhi, sinPhi, cosN } = grid;
-  const { lx, lz, r, cutoff } = s;
+  const { lx, lz, r, cutoff, reCut } = s;
   for (let i = 0; i < cosPhi.length; i++) {
     const nx = -st * (cosPhi[i] as number),
       nz = st * (sinPhi[i] as number);
@@ -125,7 +127,9 @@ function errorRow(
     // R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1 where it is formed (a rounding to
     // 1 + ε, raised to a huge exponent, would overflow).
     const re = Math.min(1, 2 * nz * nl - lz);
-    const y = cutoff && nl <= 0 ? 0 : 255 * (clampedPow(re, r) - stN * (cosN[i] as number));
+    // (R·E)^r below 1e-30 (re ≤ reCut) is taken as 0, which spares the power over most of a narrow lobe's surface.
+    const y =
+      cutoff && nl <= 0 ? 0 : 255 * ((re > reCut ? clampedPow(re, r) : 0) - stN * (cosN[i] as number));
     z[row + i] = y;
     z[mirror + i] = y;
   }
@@ -150,7 +154,7 @@ export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): Error
     cosN[i] = clampedPow(Math.min(1, -(cosPhi[i] as number) * hx + (sinPhi[i] as number) * hz), n);
   }
   const grid = { cosPhi, sinPhi, cosN },
-    scene = { lx, lz, r, cutoff };
+    scene = { lx, lz, r, cutoff, reCut: r > 0 ? negligibleBelow(r) : -Infinity };
   const half = nTheta >> 1;
   for (let j = 0; j < nTheta - half; j++) {
     const st = sinDeg(thetaDeg[j] as number);

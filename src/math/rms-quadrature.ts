@@ -72,7 +72,9 @@ function thetaRule(w: number, kink: number): { st: Float64Array; w: Float64Array
   const tx: number[] = [],
     tw: number[] = [];
   nodes(breaks(0, Math.PI / 2, Math.PI / 2, w, Number.isNaN(kink) ? [0] : [0, kink]), tx, tw);
-  return { st: Float64Array.from(tx, Math.sin), w: Float64Array.from(tw) };
+  const st = new Float64Array(tx.length);
+  for (let j = 0; j < tx.length; j++) st[j] = Math.sin(tx[j] as number);
+  return { st, w: Float64Array.from(tw) };
 }
 
 /** RmsNodes being filled: its arrays grown by doubling, `count` of their entries used. */

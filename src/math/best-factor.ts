@@ -107,9 +107,9 @@ function bestForRms(leDeg: number, r: number): BestFactor {
   const range = factorRange(leDeg);
   const nodes = rmsNodes(leDeg, r, range[1] * r, range[0] * r);
   const [lo, hi] = range.map(Math.log) as [number, number];
-  // The guess: the large-r 'max' optimum 4cos([L,E]/2), at least 1, raised for small r (measured within
-  // a factor of 2 of the RMS optimum over [L,E] and r; Newton's steps do the rest).
-  const guess = Math.log(Math.max(1, bestFactorLimit(leDeg).f) * (1 + 1 / r));
+  // The guess: the large-r 'max' optimum 4cos([L,E]/2), at least 0.7, raised for small r (measured within
+  // 40% of the RMS optimum over [L,E] and r; Newton's steps do the rest).
+  const guess = Math.log(Math.max(0.7, bestFactorLimit(leDeg).f) * (1 + 1 / (2 * r)));
   const { x, at } = minimiseBySlope((t) => rmsSlopes(nodes, r, t), lo, hi, 1e-9, guess);
   const f = Math.exp(x);
   return { f, error: Math.sqrt(at.s / (2 * Math.PI)), fLow: f, fHigh: f };

@@ -257,6 +257,8 @@ export function minimiseBySlope(
     if (v.ds < 0) [a, seenA] = [x, true];
     else [b, seenB] = [x, true];
     const newton = v.d2s > 0 ? x - v.ds / v.d2s : NaN;
+    // A Newton step within tol (down to one that rounds to x itself) is convergence.
+    if (Math.abs(newton - x) <= tol) return { x, at: v };
     if (!seenA && newton <= lo) {
       const end = g(lo);
       if (end.ds >= 0) return { x: lo, at: end };

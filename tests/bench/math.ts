@@ -125,7 +125,7 @@ const CASES: Case<never>[] = [
 export function benchMath(withBefore: boolean): boolean {
   let pass = true;
   console.log(
-    'each function at every setting listed in tests/bench/math.ts, 1 warm-up + 3 runs: the worst setting by median ' +
+    'each function at every setting listed in tests/bench/math.ts, after one pass over them all, 1 warm-up + 3 runs: the worst setting by median ' +
       '(the verdict) and the worst best-of-3 (less swayed by a loaded machine)' +
       (withBefore ? ', and the former implementation at the worst setting (one run)' : ''),
   );
@@ -133,6 +133,9 @@ export function benchMath(withBefore: boolean): boolean {
     let worst = { best: -1, median: -1 },
       worstBest = -1,
       at = c.settings[0] as never;
+    // One untimed pass over every setting first: the engine's tier-up (a first call several times slower)
+    // would otherwise be charged to whichever setting comes first, as a slider's drag never sees it.
+    for (const a of c.settings) c.now(a);
     for (const a of c.settings) {
       const t = timeMs(() => c.now(a), 3);
       if (t.median > worst.median) [worst, at] = [t, a];

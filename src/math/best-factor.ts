@@ -6,7 +6,7 @@
  */
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
-import { maxPixelError, meridianAndPlane, nuFromS, type MaxError } from './maxima.ts';
+import { maxPixelError, meridianAndPlane, meridianMax, nuFromS, type MaxError } from './maxima.ts';
 import { argmaxAngle, closeBracket, minimiseBySlope } from './minimise.ts';
 import { rmsNodes, rmsOnNodes, rmsSlopes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
@@ -73,7 +73,9 @@ function crossing(leDeg: number, r: number, lo: number, hi: number): number {
  */
 function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: number): number {
   const cap = level * (1 + 1e-7) + 1e-12;
-  const excess = (f: number) => maxAbs(leDeg, r, f) - cap;
+  // Every f evaluated lies past the crossing (at least 1e-9·hi above lo, the crossing found to 1e-12·hi),
+  // where u ≥ v: |maxPixelError| is u there, and the plane's search is not needed.
+  const excess = (f: number) => meridianMax(leDeg, r, f * r) - cap;
   // At lo the error is `level` itself (bestForMax passes its own minimiser).
   let a = lo,
     ea = level - cap;
@@ -99,13 +101,18 @@ function bestForMax(leDeg: number, r: number): BestFactor {
 
 /**
  * The 'rms' metric: the zero of d(∫ Y² dΩ)/d log f by safeguarded Newton steps over factorRange (the RMS is
- * unimodal in f, tested), on one rule fine enough for f = 16.
+ * unimodal in f, tested), on one rule fine enough for f = 16, from a guess near the optimum.
  */
 function bestForRms(leDeg: number, r: number): BestFactor {
-  const nodes = rmsNodes(leDeg, r, F_RANGE[1] * r);
-  const [lo, hi] = factorRange(leDeg).map(Math.log) as [number, number];
-  const f = Math.exp(minimiseBySlope((x) => rmsSlopes(nodes, r, x), lo, hi, 1e-9));
-  return { f, error: rmsOnNodes(nodes, f * r), fLow: f, fHigh: f };
+  const range = factorRange(leDeg);
+  const nodes = rmsNodes(leDeg, r, range[1] * r, range[0] * r);
+  const [lo, hi] = range.map(Math.log) as [number, number];
+  // The guess: the large-r 'max' optimum 4cos([L,E]/2), at least 0.7, raised for small r (measured within
+  // 40% of the RMS optimum over [L,E] and r; Newton's steps do the rest).
+  const guess = Math.log(Math.max(0.7, bestFactorLimit(leDeg).f) * (1 + 1 / (2 * r)));
+  const { x, at } = minimiseBySlope((t) => rmsSlopes(nodes, r, t), lo, hi, 1e-9, guess);
+  const f = Math.exp(x);
+  return { f, error: Math.sqrt(at.s / (2 * Math.PI)), fLow: f, fHigh: f };
 }
 
 /** The f minimising the largest |Y| ('max', Table 3's measure) or the RMS of Y ('rms'), and that error. */

@@ -1,13 +1,14 @@
 /**
  * The floors our libraries set, and how close the site comes to them (issue: speed as ratios, because
  * absolute times on shared machines swing by 40 % from hour to hour). Builds the bare pages of
- * tests/bench/floors/ (three.js with one minimal ShaderMaterial drawing three spheres at the lab's canvas
- * size; Plotly's surface trace with Figure 5's 181 × 181 samples at its graph's size) into a temp folder,
+ * tests/bench/floors/ (three.js with one minimal ShaderMaterial drawing three spheres where the lab draws
+ * its own, on a canvas of the lab's size and pixel ratio; Plotly's surface trace with Figure 5's 181 × 181 samples at its graph's size) into a temp folder,
  * serves them beside the built site, loads them interleaved with ours (a warm-up round, then medians of
  * RUNS), and prints each ratio beside its budget. "On screen" = the page's `ready` event, then the next
  * animation frame done, in ms since navigation (performance.now() in the page). Last, a 3 s drag of r (an
  * input every 16 ms) on the article with Figure 5 on screen, and its longest frame.
- * Run: npx tsx tests/bench/floors.ts (also part of npm run bench).
+ * Run: npx tsx tests/bench/floors.ts (also part of npm run bench); `npx tsx tests/bench/floors.ts lab` times
+ * only the lab and its floor.
  */
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -111,10 +112,14 @@ async function onScreen<T = undefined>(
   }
 }
 
-/** The CSS size of the lab's canvas. */
-function labSize(): [number, number] {
+/** The lab's canvas as the floor page reads it: its CSS size, and each sphere's square (x, y, side) from its top left. */
+function labCanvas(): string {
   const c = document.querySelector('canvas');
-  return [c?.clientWidth ?? 0, c?.clientHeight ?? 0];
+  type Box = { x: number; y: number; width: number };
+  const hook = (window as { __renhDebug?: { lab?: { grid(): { spheres: Box[] } | null } } }).__renhDebug;
+  const spheres = hook?.lab?.grid()?.spheres ?? [];
+  const s = spheres.map((b) => `${b.x},${b.y},${b.width}`).join(';');
+  return `w=${c?.clientWidth ?? 0}&h=${c?.clientHeight ?? 0}&s=${s}`;
 }
 
 /** The CSS size of Figure 5's graph. */
@@ -125,36 +130,46 @@ function surfaceSize(): [number, number] {
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[xs.length >> 1] as number;
 
+/** Loads each of `pages` interleaved, RUNS times after a warm-up; returns each one's median. */
+async function medians<K extends string>(
+  pages: Record<K, () => Promise<{ ms: number }>>,
+): Promise<Record<K, number>> {
+  const times = Object.fromEntries(Object.keys(pages).map((k) => [k, [] as number[]])) as Record<K, number[]>;
+  for (const load of Object.values<() => Promise<unknown>>(pages)) await load(); // warm-up: the HTTP cache and V8's code cache
+  for (let run = 0; run < RUNS; run++)
+    for (const [k, load] of Object.entries(pages) as [K, () => Promise<{ ms: number }>][])
+      times[k].push((await load()).ms);
+  return Object.fromEntries(Object.entries<number[]>(times).map(([k, v]) => [k, median(v)])) as Record<
+    K,
+    number
+  >;
+}
+
+/** The lab and its floor, drawn where the lab draws (its canvas size and sphere squares, read from the lab). */
+async function labPages(site: string, floors: string, context: BrowserContext) {
+  const at = (await onScreen(context, `${site}embed.html?fig=lab`, 'page', labCanvas)).probed ?? '';
+  console.log(`  the lab's canvas and spheres (CSS px, x,y,side from its top left): ${at}`);
+  return {
+    lab: () => onScreen(context, `${site}embed.html?fig=lab`, 'page'),
+    three: () => onScreen(context, `${floors}three.html?${at}`, 'page'),
+  };
+}
+
 /** Times each pair of pages (ours, its floor) interleaved, RUNS times after a warm-up; returns the medians. */
 async function loads(site: string, floors: string, context: BrowserContext) {
-  const [lw, lh] = (await onScreen(context, `${site}embed.html?fig=lab`, 'page', labSize)).probed ?? [0, 0];
+  const lab = await labPages(site, floors, context);
   const [sw, sh] = (await onScreen(context, `${site}embed.html?fig=surface`, 'page', surfaceSize)).probed ?? [
     0, 0,
   ];
   const first = (await onScreen(context, `${site}index.html`, null)).key;
-  console.log(
-    `  sizes: lab canvas ${lw}×${lh} px, Figure 5 graph ${sw}×${sh} px; the article's first figure in view: ${first}`,
-  );
-  const pages = {
-    lab: () => onScreen(context, `${site}embed.html?fig=lab`, 'page'),
-    three: () => onScreen(context, `${floors}three.html?w=${lw}&h=${lh}`, 'page'),
+  console.log(`  sizes: Figure 5 graph ${sw}×${sh} px; the article's first figure in view: ${first}`);
+  const m = await medians({
+    ...lab,
     article: () => onScreen(context, `${site}index.html`, first),
     alone: () => onScreen(context, `${site}embed.html?fig=${first}`, 'page'),
     surface: () => onScreen(context, `${site}embed.html?fig=surface`, 'page'),
     plotly: () => onScreen(context, `${floors}plotly.html?w=${sw}&h=${sh}`, 'page'),
-  };
-  const times = Object.fromEntries(Object.keys(pages).map((k) => [k, [] as number[]])) as Record<
-    keyof typeof pages,
-    number[]
-  >;
-  for (const load of Object.values(pages)) await load(); // warm-up: the HTTP cache and V8's code cache
-  for (let run = 0; run < RUNS; run++)
-    for (const [k, load] of Object.entries(pages) as [keyof typeof pages, () => Promise<{ ms: number }>][])
-      times[k].push((await load()).ms);
-  const m = Object.fromEntries(Object.entries(times).map(([k, v]) => [k, median(v)])) as Record<
-    keyof typeof pages,
-    number
-  >;
+  });
   return { m, first };
 }
 
@@ -225,6 +240,37 @@ async function drag(site: string, context: BrowserContext) {
   }
 }
 
+const ms = (v: number) => `${v.toFixed(0)} ms`;
+
+/** The lab's line: its ratio to bare three.js beside the budget. */
+function labCheck(m: { lab: number; three: number }): [boolean, string] {
+  return [
+    m.lab / m.three <= BUDGET.lab,
+    `lab alone vs bare three.js: ${(m.lab / m.three).toFixed(2)}× (${ms(m.lab)} vs ${ms(m.three)}; budget ≤ ${BUDGET.lab}×)`,
+  ];
+}
+
+/** Prints each check's verdict; returns whether all passed. */
+function verdicts(checks: [boolean, string][]): boolean {
+  for (const [pass, text] of checks) console.log(`${pass ? 'PASS' : 'FAIL'}  ${text}`);
+  return checks.every(([pass]) => pass);
+}
+
+/** Times only the lab against its floor (floors.ts lab); returns whether its ratio held its budget. */
+export async function benchLabFloor(): Promise<boolean> {
+  const floors = await serveFloors();
+  try {
+    return await withSite(async (site, browser) => {
+      const m = await medians(await labPages(site, floors.url, browser.context));
+      const pass = verdicts([labCheck(m)]);
+      console.log(`      on screen = ready + the next frame, medians of ${RUNS} interleaved loads`);
+      return pass;
+    });
+  } finally {
+    await floors.close();
+  }
+}
+
 /** Runs the floors benchmark and prints it; returns whether every ratio held its budget. */
 export async function benchFloors(): Promise<boolean> {
   const floors = await serveFloors();
@@ -232,12 +278,8 @@ export async function benchFloors(): Promise<boolean> {
     return await withSite(async (site, browser) => {
       const { m, first } = await loads(site, floors.url, browser.context);
       const d = await drag(site, browser.context);
-      const ms = (v: number) => `${v.toFixed(0)} ms`;
       const checks: [boolean, string][] = [
-        [
-          m.lab / m.three <= BUDGET.lab,
-          `lab alone vs bare three.js: ${(m.lab / m.three).toFixed(2)}× (${ms(m.lab)} vs ${ms(m.three)}; budget ≤ ${BUDGET.lab}×)`,
-        ],
+        labCheck(m),
         [
           m.article / m.alone <= BUDGET.first,
           `the article's first figure (${first}) vs it alone in the embed page: ${(m.article / m.alone).toFixed(2)}× (${ms(m.article)} vs ${ms(m.alone)}; budget ≤ ${BUDGET.first}×)`,
@@ -251,11 +293,11 @@ export async function benchFloors(): Promise<boolean> {
           `longest frame dragging r for 3 s with Figure 5 on screen: ${ms(d.max)} (p95 ${ms(d.p95)}, ${d.frames} frames; budget ≤ ${BUDGET.dragMs} ms)`,
         ],
       ];
-      for (const [pass, text] of checks) console.log(`${pass ? 'PASS' : 'FAIL'}  ${text}`);
+      const pass = verdicts(checks);
       console.log(
         `      on screen = ready + the next frame, medians of ${RUNS} interleaved loads; Figure 5 redrew ${d.duringDrag} times during the drag and drew the final r ${ms(d.settledMs)} after it`,
       );
-      return checks.every(([pass]) => pass);
+      return pass;
     });
   } finally {
     await floors.close();
@@ -263,5 +305,8 @@ export async function benchFloors(): Promise<boolean> {
 }
 
 if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
-  process.exitCode = (await benchFloors()) ? 0 : 1;
+  const only = process.argv[2];
+  if (only !== undefined && only !== 'lab')
+    throw new Error(`floors.ts: unknown argument ${only} (lab, or none for all)`);
+  process.exitCode = (await (only === 'lab' ? benchLabFloor() : benchFloors())) ? 0 : 1;
 }

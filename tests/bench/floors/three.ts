@@ -1,8 +1,9 @@
 /**
- * The lab's floor (npm run bench, floors.ts): three.js drawing three ray-cast unit spheres side by side
- * with one minimal ShaderMaterial (a Phong highlight, no defines, no readouts, no DOM besides the canvas),
- * at the size `?w=&h=` (CSS px) the lab's canvas has. The root gets data-ready and a `ready` event once
- * the first frame is drawn, as the embed page's does.
+ * The lab's floor (npm run bench, floors.ts): three.js drawing three ray-cast unit spheres with one
+ * minimal ShaderMaterial (a Phong highlight, no defines, no readouts, no DOM besides the canvas), on a
+ * canvas of the size `?w=&h=` (CSS px) the lab's has, each sphere in the square the lab draws it in
+ * (`?s=x,y,side;…`, CSS px from the canvas' top left; without it, side by side). The root gets data-ready
+ * and a `ready` event once the first frame is drawn, as the embed page's does.
  */
 import { BufferAttribute, BufferGeometry, Camera, Mesh, Scene, ShaderMaterial, WebGLRenderer } from 'three';
 
@@ -37,9 +38,14 @@ mesh.frustumCulled = false;
 const scene = new Scene().add(mesh);
 const camera = new Camera();
 const cell = Math.min(w / 3, h);
-for (let k = 0; k < 3; k++) {
-  renderer.setViewport(k * cell, 0, cell, cell);
-  renderer.setScissor(k * cell, 0, cell, cell);
+const row = [0, 1, 2].map((k) => [k * cell, h - cell, cell]);
+const asked = (q.get('s') ?? '').split(';').map((b) => b.split(',').map(Number));
+const squares =
+  asked.length === 3 && asked.every((b) => b.length === 3 && b.every(Number.isFinite)) ? asked : row;
+for (const [x = 0, y = 0, side = 0] of squares) {
+  // three.js counts viewports from the canvas' bottom left.
+  renderer.setViewport(x, h - y - side, side, side);
+  renderer.setScissor(x, h - y - side, side, side);
   renderer.render(scene, camera);
 }
 document.documentElement.dataset.ready = 'true';

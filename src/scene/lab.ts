@@ -84,6 +84,14 @@ class LabSpheres {
     }
   }
 
+  /** Starts linking each sphere's program (the GPU process compiles while the page goes on; three.js waits at the first draw). */
+  compile(renderer: WebGLRenderer): void {
+    for (const m of this.materials) {
+      this.mesh.material = m;
+      renderer.compile(this.scene, this.camera);
+    }
+  }
+
   /** Switches the models: defines (a recompilation), and builds or frees the three.js sphere. */
   setLobe(lobe: Lobe): void {
     this.lobe = lobe;
@@ -227,6 +235,9 @@ export const mountLab: MountFigure = (root, store) => {
       grid: () => spheres.grid,
     },
   });
+  spheres.setLobe(spheres.lobe);
+  spheres.apply(store.get());
+  spheres.compile(view.renderer);
   const layout = createLabLayout(root, canvas, store, { interactive: true });
   const text = labText(layout, spheres);
   bindLabPointer(canvas, store, () => spheres.grid, {
@@ -241,6 +252,9 @@ export const mountLab: MountFigure = (root, store) => {
     },
   });
   const offHover = markSurfaceHover(layout, store);
+  // Titles, readout and legend are in place before the first fit, so the canvas is sized once.
+  text.setLobe();
+  text.show(store.get());
   const fit = fitLab(root, view, spheres, layout);
   view.onDispose(() => {
     spheres.phong?.dispose();
@@ -248,24 +262,18 @@ export const mountLab: MountFigure = (root, store) => {
     offHover();
     layout.dispose();
   });
-  const apply = (s: Readonly<State>) => {
-    if (s.lobe !== spheres.lobe) {
-      spheres.setLobe(s.lobe);
-      text.setLobe();
-    }
-    spheres.apply(s);
-    text.show(s);
-    // The titles' text may wrap to another number of lines.
-    fit.refit();
-  };
-  spheres.setLobe(spheres.lobe);
-  text.setLobe();
-  apply(store.get());
   view.draw();
   return Promise.resolve({
     update(s) {
       if (view.disposed) return;
-      apply(s);
+      if (s.lobe !== spheres.lobe) {
+        spheres.setLobe(s.lobe);
+        text.setLobe();
+      }
+      spheres.apply(s);
+      text.show(s);
+      // The titles' text may wrap to another number of lines.
+      fit.refit();
       view.request();
     },
     dispose: () => view.dispose(),

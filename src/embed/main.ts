@@ -4,6 +4,7 @@
  * figure. The root gets data-ready="true" and a `ready` event once the figure is drawn (or its message
  * shown).
  */
+import { figureRow } from '../figures/registry.ts';
 import { parseParams } from '../state/url.ts';
 import { createStore } from '../state/store.ts';
 import { markReady } from '../ui/message.ts';
@@ -19,6 +20,11 @@ const root = document.getElementById('figure');
 if (root) {
   const { search, autoSize } = embedSearch(location.search);
   const { state, notes } = parseParams(search);
+  // The figure's module is asked for before the page is fitted, so that it loads meanwhile; mountFigure
+  // asks again, gets the same module and reports a failure.
+  figureRow(state.fig)
+    .load()
+    .catch(() => undefined);
   document.documentElement.dataset.theme = state.theme;
   const body = document.createElement('div');
   body.className = 'figure-body';

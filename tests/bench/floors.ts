@@ -2,13 +2,15 @@
  * The floors our libraries set, and how close the site comes to them (issue: speed as ratios, because
  * absolute times on shared machines swing by 40 % from hour to hour). Builds the bare pages of
  * tests/bench/floors/ (three.js with one minimal ShaderMaterial drawing three spheres where the lab draws
- * its own, on a canvas of the lab's size and pixel ratio; Plotly's surface trace with Figure 5's 181 × 181 samples at its graph's size) into a temp folder,
- * serves them beside the built site, loads them interleaved with ours (a warm-up round, then medians of
- * RUNS), and prints each ratio beside its budget. "On screen" = the page's `ready` event, then the next
- * animation frame done, in ms since navigation (performance.now() in the page). Last, a 3 s drag of r (an
- * input every 16 ms) on the article with Figure 5 on screen, and its longest frame.
+ * its own, on a canvas of the lab's size and pixel ratio; Plotly's surface trace with Figure 5's
+ * 181 × 181 samples at its graph's size) into a temp folder, serves them beside the built site, loads
+ * them interleaved with ours (a warm-up round, then medians of RUNS), and prints each ratio beside its
+ * budget, and the lab's split at its own three materials drawn in an empty page (lab-shaders.ts). "On
+ * screen" = the page's `ready` event, then the next animation frame done, in ms since navigation
+ * (performance.now() in the page). Last, a 3 s drag of r (an input every 16 ms) on the article with
+ * Figure 5 on screen, and its longest frame.
  * Run: npx tsx tests/bench/floors.ts (also part of npm run bench); `npx tsx tests/bench/floors.ts lab` times
- * only the lab and its floor.
+ * only the lab, its floor and its split.
  */
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -54,7 +56,13 @@ async function serveFloors(): Promise<{ url: string; close(): Promise<void> }> {
       emptyOutDir: true,
       target: 'es2022',
       chunkSizeWarningLimit: 5000,
-      rollupOptions: { input: { three: join(FLOORS, 'three.html'), plotly: join(FLOORS, 'plotly.html') } },
+      rollupOptions: {
+        input: {
+          three: join(FLOORS, 'three.html'),
+          labShaders: join(FLOORS, 'lab-shaders.html'),
+          plotly: join(FLOORS, 'plotly.html'),
+        },
+      },
     },
   };
   await build(config);
@@ -152,6 +160,7 @@ async function labPages(site: string, floors: string, context: BrowserContext) {
   return {
     lab: () => onScreen(context, `${site}embed.html?fig=lab`, 'page'),
     three: () => onScreen(context, `${floors}three.html?${at}`, 'page'),
+    labShaders: () => onScreen(context, `${floors}lab-shaders.html?${at}`, 'page'),
   };
 }
 
@@ -250,6 +259,12 @@ function labCheck(m: { lab: number; three: number }): [boolean, string] {
   ];
 }
 
+/** The lab's ratio split at its own three materials drawn in an empty page (floors/lab-shaders.ts). */
+function labSplit(m: { lab: number; three: number; labShaders: number }): string {
+  const x = (a: number, b: number) => `${(a / b).toFixed(2)}×`;
+  return `      split: the lab's three materials alone in an empty page ${ms(m.labShaders)}, ${x(m.labShaders, m.three)} bare three.js (the shaders); the lab ${x(m.lab, m.labShaders)} that (the rest of its page)`;
+}
+
 /** Prints each check's verdict; returns whether all passed. */
 function verdicts(checks: [boolean, string][]): boolean {
   for (const [pass, text] of checks) console.log(`${pass ? 'PASS' : 'FAIL'}  ${text}`);
@@ -263,6 +278,7 @@ export async function benchLabFloor(): Promise<boolean> {
     return await withSite(async (site, browser) => {
       const m = await medians(await labPages(site, floors.url, browser.context));
       const pass = verdicts([labCheck(m)]);
+      console.log(labSplit(m));
       console.log(`      on screen = ready + the next frame, medians of ${RUNS} interleaved loads`);
       return pass;
     });
@@ -294,6 +310,7 @@ export async function benchFloors(): Promise<boolean> {
         ],
       ];
       const pass = verdicts(checks);
+      console.log(labSplit(m));
       console.log(
         `      on screen = ready + the next frame, medians of ${RUNS} interleaved loads; Figure 5 redrew ${d.duringDrag} times during the drag and drew the final r ${ms(d.settledMs)} after it`,
       );

@@ -6,6 +6,7 @@
  * and a `ready` event once the first frame is drawn, as the embed page's does.
  */
 import { BufferAttribute, BufferGeometry, Camera, Mesh, Scene, ShaderMaterial, WebGLRenderer } from 'three';
+import { drawIn, squaresFrom } from './squares.ts';
 
 const q = new URLSearchParams(location.search);
 const w = Number(q.get('w')) || 900,
@@ -37,15 +38,8 @@ const mesh = new Mesh(geometry, material);
 mesh.frustumCulled = false;
 const scene = new Scene().add(mesh);
 const camera = new Camera();
-const cell = Math.min(w / 3, h);
-const row = [0, 1, 2].map((k) => [k * cell, h - cell, cell]);
-const asked = (q.get('s') ?? '').split(';').map((b) => b.split(',').map(Number));
-const squares =
-  asked.length === 3 && asked.every((b) => b.length === 3 && b.every(Number.isFinite)) ? asked : row;
-for (const [x = 0, y = 0, side = 0] of squares) {
-  // three.js counts viewports from the canvas' bottom left.
-  renderer.setViewport(x, h - y - side, side, side);
-  renderer.setScissor(x, h - y - side, side, side);
+for (const square of squaresFrom(q, w, h)) {
+  drawIn(renderer, square, h);
   renderer.render(scene, camera);
 }
 document.documentElement.dataset.ready = 'true';

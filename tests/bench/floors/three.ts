@@ -1,10 +1,12 @@
 /**
- * The lab's floor (npm run bench, floors.ts): three.js drawing three ray-cast unit spheres side by side
- * with one minimal ShaderMaterial (a Phong highlight, no defines, no readouts, no DOM besides the canvas),
- * at the size `?w=&h=` (CSS px) the lab's canvas has. The root gets data-ready and a `ready` event once
- * the first frame is drawn, as the embed page's does.
+ * The lab's floor (npm run bench, floors.ts): three.js drawing three ray-cast unit spheres with one
+ * minimal ShaderMaterial (a Phong highlight, no defines, no readouts, no DOM besides the canvas), on a
+ * canvas of the size `?w=&h=` (CSS px) the lab's has, each sphere in the square the lab draws it in
+ * (`?s=x,y,side;…`, CSS px from the canvas' top left; without it, side by side). The root gets data-ready
+ * and a `ready` event once the first frame is drawn, as the embed page's does.
  */
 import { BufferAttribute, BufferGeometry, Camera, Mesh, Scene, ShaderMaterial, WebGLRenderer } from 'three';
+import { drawIn, squaresFrom } from './squares.ts';
 
 const q = new URLSearchParams(location.search);
 const w = Number(q.get('w')) || 900,
@@ -36,10 +38,8 @@ const mesh = new Mesh(geometry, material);
 mesh.frustumCulled = false;
 const scene = new Scene().add(mesh);
 const camera = new Camera();
-const cell = Math.min(w / 3, h);
-for (let k = 0; k < 3; k++) {
-  renderer.setViewport(k * cell, 0, cell, cell);
-  renderer.setScissor(k * cell, 0, cell, cell);
+for (const square of squaresFrom(q, w, h)) {
+  drawIn(renderer, square, h);
   renderer.render(scene, camera);
 }
 document.documentElement.dataset.ready = 'true';

@@ -5,12 +5,13 @@
  * its own, on a canvas of the lab's size and pixel ratio; Plotly's surface trace with Figure 5's
  * 181 × 181 samples at its graph's size) into a temp folder, serves them beside the built site, loads
  * them interleaved with ours (a warm-up round, then medians of RUNS), and prints each ratio beside its
- * budget, and the lab's split at its own three materials drawn in an empty page (lab-shaders.ts). "On
+ * budget, the lab's split at its own three materials drawn in an empty page (lab-shaders.ts) and Figure 5's
+ * at its own trace and layout drawn by Plotly in an empty page (figure5-plotly.ts). "On
  * screen" = the page's `ready` event, then the next animation frame done, in ms since navigation
  * (performance.now() in the page). Last, a 3 s drag of r (an input every 16 ms) on the article with
  * Figure 5 on screen, and its longest frame.
- * Run: npx tsx tests/bench/floors.ts (also part of npm run bench); `npx tsx tests/bench/floors.ts lab` times
- * only the lab, its floor and its split.
+ * Run: npx tsx tests/bench/floors.ts (also part of npm run bench); `npx tsx tests/bench/floors.ts lab` (or
+ * `surface`) times only the lab (or Figure 5), its floor and its split.
  */
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -61,6 +62,7 @@ async function serveFloors(): Promise<{ url: string; close(): Promise<void> }> {
           three: join(FLOORS, 'three.html'),
           labShaders: join(FLOORS, 'lab-shaders.html'),
           plotly: join(FLOORS, 'plotly.html'),
+          figure5Plotly: join(FLOORS, 'figure5-plotly.html'),
         },
       },
     },
@@ -164,20 +166,30 @@ async function labPages(site: string, floors: string, context: BrowserContext) {
   };
 }
 
+/** Figure 5 alone, its floor and its split, at the size of Figure 5's graph (read from it). */
+async function surfacePages(site: string, floors: string, context: BrowserContext) {
+  const [w, h] = (await onScreen(context, `${site}embed.html?fig=surface`, 'page', surfaceSize)).probed ?? [
+    0, 0,
+  ];
+  console.log(`  Figure 5's graph: ${w}×${h} px`);
+  return {
+    surface: () => onScreen(context, `${site}embed.html?fig=surface`, 'page'),
+    plotly: () => onScreen(context, `${floors}plotly.html?w=${w}&h=${h}`, 'page'),
+    figure5Plotly: () => onScreen(context, `${floors}figure5-plotly.html?w=${w}&h=${h}`, 'page'),
+  };
+}
+
 /** Times each pair of pages (ours, its floor) interleaved, RUNS times after a warm-up; returns the medians. */
 async function loads(site: string, floors: string, context: BrowserContext) {
   const lab = await labPages(site, floors, context);
-  const [sw, sh] = (await onScreen(context, `${site}embed.html?fig=surface`, 'page', surfaceSize)).probed ?? [
-    0, 0,
-  ];
+  const surface = await surfacePages(site, floors, context);
   const first = (await onScreen(context, `${site}index.html`, null)).key;
-  console.log(`  sizes: Figure 5 graph ${sw}×${sh} px; the article's first figure in view: ${first}`);
+  console.log(`  the article's first figure in view: ${first}`);
   const m = await medians({
     ...lab,
     article: () => onScreen(context, `${site}index.html`, first),
     alone: () => onScreen(context, `${site}embed.html?fig=${first}`, 'page'),
-    surface: () => onScreen(context, `${site}embed.html?fig=surface`, 'page'),
-    plotly: () => onScreen(context, `${floors}plotly.html?w=${sw}&h=${sh}`, 'page'),
+    ...surface,
   });
   return { m, first };
 }
@@ -268,20 +280,41 @@ function labSplit(m: { lab: number; three: number; labShaders: number }): string
   return `      split: the lab's three materials alone in an empty page ${ms(m.labShaders)}, ${x(m.labShaders, m.three)} bare three.js (the shaders); the lab ${x(m.lab, m.labShaders)} that (the rest of its page)`;
 }
 
+/** Figure 5's line: its ratio to Plotly's bare surface beside the budget. */
+function surfaceCheck(m: { surface: number; plotly: number }): [boolean, string] {
+  return [
+    m.surface / m.plotly <= BUDGET.surface,
+    `Figure 5 alone vs Plotly's bare surface: ${(m.surface / m.plotly).toFixed(2)}× (${ms(m.surface)} vs ${ms(m.plotly)}; budget ≤ ${BUDGET.surface}×)`,
+  ];
+}
+
+/** Figure 5's ratio split at its own trace and layout drawn by Plotly in an empty page (floors/figure5-plotly.ts). */
+function surfaceSplit(m: { surface: number; plotly: number; figure5Plotly: number }): string {
+  const x = (a: number, b: number) => `${(a / b).toFixed(2)}×`;
+  return `      split: Figure 5's own trace and layout in an empty page ${ms(m.figure5Plotly)}, ${x(m.figure5Plotly, m.plotly)} Plotly's bare surface (the figure's content); Figure 5 ${x(m.surface, m.figure5Plotly)} that (the rest of its page)`;
+}
+
 /** Prints each check's verdict; returns whether all passed. */
 function verdicts(checks: [boolean, string][]): boolean {
   for (const [pass, text] of checks) console.log(`${pass ? 'PASS' : 'FAIL'}  ${text}`);
   return checks.every(([pass]) => pass);
 }
 
-/** Times only the lab against its floor (floors.ts lab); returns whether its ratio held its budget. */
-export async function benchLabFloor(): Promise<boolean> {
+/** Times only the lab (`lab`) or Figure 5 (`surface`) against its floor and prints its split; returns whether it held its budget. */
+export async function benchOneFloor(which: 'lab' | 'surface'): Promise<boolean> {
   const floors = await serveFloors();
   try {
     return await withSite(async (site, browser) => {
-      const m = await medians(await labPages(site, floors.url, browser.context));
-      const pass = verdicts([labCheck(m)]);
-      console.log(labSplit(m));
+      let pass: boolean;
+      if (which === 'lab') {
+        const m = await medians(await labPages(site, floors.url, browser.context));
+        pass = verdicts([labCheck(m)]);
+        console.log(labSplit(m));
+      } else {
+        const m = await medians(await surfacePages(site, floors.url, browser.context));
+        pass = verdicts([surfaceCheck(m)]);
+        console.log(surfaceSplit(m));
+      }
       console.log(`      on screen = ready + the next frame, medians of ${RUNS} interleaved loads`);
       return pass;
     });
@@ -303,10 +336,7 @@ export async function benchFloors(): Promise<boolean> {
           m.article / m.alone <= BUDGET.first,
           `the article's first figure (${first}) vs it alone in the embed page: ${(m.article / m.alone).toFixed(2)}× (${ms(m.article)} vs ${ms(m.alone)}; budget ≤ ${BUDGET.first}×)`,
         ],
-        [
-          m.surface / m.plotly <= BUDGET.surface,
-          `Figure 5 alone vs Plotly's bare surface: ${(m.surface / m.plotly).toFixed(2)}× (${ms(m.surface)} vs ${ms(m.plotly)}; budget ≤ ${BUDGET.surface}×)`,
-        ],
+        surfaceCheck(m),
         [
           d.max <= BUDGET.dragMs,
           `longest frame dragging r for 3 s with Figure 5 on screen: ${ms(d.max)} (p95 ${ms(d.p95)}, ${d.frames} frames; budget ≤ ${BUDGET.dragMs} ms)`,
@@ -314,6 +344,7 @@ export async function benchFloors(): Promise<boolean> {
       ];
       const pass = verdicts(checks);
       console.log(labSplit(m));
+      console.log(surfaceSplit(m));
       console.log(
         `      on screen = ready + the next frame, medians of ${RUNS} interleaved loads; Figure 5 redrew ${d.duringDrag} times during the drag and drew the final r ${ms(d.settledMs)} after it`,
       );
@@ -326,7 +357,7 @@ export async function benchFloors(): Promise<boolean> {
 
 if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
   const only = process.argv[2];
-  if (only !== undefined && only !== 'lab')
-    throw new Error(`floors.ts: unknown argument ${only} (lab, or none for all)`);
-  process.exitCode = (await (only === 'lab' ? benchLabFloor() : benchFloors())) ? 0 : 1;
+  if (only !== undefined && only !== 'lab' && only !== 'surface')
+    throw new Error(`floors.ts: unknown argument ${only} (lab, surface, or none for all)`);
+  process.exitCode = (await (only === undefined ? benchFloors() : benchOneFloor(only))) ? 0 : 1;
 }

@@ -7,10 +7,9 @@
 import { cosDeg, DEG, sinDeg } from './angles.ts';
 import { lobeWidth } from './hemisphere.ts';
 import { errorSurface, surfaceGrid, type ErrorSurface } from './pixel-error.ts';
-import type { MaxError } from './maxima.ts';
-import { maxPixelError } from './maxima.ts';
+import { maxPixelError, type MaxError } from './maxima.ts';
 import { bisectWhere } from './minimise.ts';
-import { finiteBound } from './finite-bound.ts';
+import { finiteBound, type BoundScene } from './finite-bound.ts';
 import { MaxHeap } from './max-heap.ts';
 import { clampedPow } from './models.ts';
 import { blinnExponentOf, exponent, finite, inRange, integerInRange, sampledExponents } from './validate.ts';
@@ -33,18 +32,8 @@ export interface FiniteSurfaceOptions extends FiniteOptions {
   nTheta: number;
 }
 
-/** The checked scene, with everything a sample needs precomputed. */
-interface Scene {
-  r: number;
-  n: number;
-  cutoff: boolean;
-  eyeInf: boolean;
-  eyeDist: number;
-  lightInf: boolean;
-  lightDist: number;
-  /** The light's direction from the centre, [ldx, 0, ldz]. */
-  ldx: number;
-  ldz: number;
+/** The checked scene, with everything a sample needs precomputed (the bound's part, and more). */
+interface Scene extends BoundScene {
   /** H when both are at infinity: [−sin(a/2), 0, cos(a/2)]. */
   hx: number;
   hz: number;

@@ -34,6 +34,11 @@ export function loadPlotly3d(): Promise<PlotlyStatic> {
   return loading3d;
 }
 
+/** The pixel ratio Plotly's WebGL scenes draw at here: the screen's, between 1 and 2. */
+export function glPixelRatio(): number {
+  return Math.min(2, Math.max(1, window.devicePixelRatio || 1));
+}
+
 /** Plotly's options for every plot here: responsive, no logo, no editing, a short toolbar, pixel ratio 1×. */
 export function plotConfig(): Record<string, unknown> {
   // The toolbar keeps zoom, reset and download: selection tools a reader has no use for would only add stops
@@ -58,7 +63,7 @@ export function plotConfig(): Record<string, unknown> {
       // Plotly 4's share button sends the data to a chart server, which a reader of this page has none of.
       'sendChartToCloud',
     ],
-    plotGlPixelRatio: Math.min(2, Math.max(1, window.devicePixelRatio || 1)),
+    plotGlPixelRatio: glPixelRatio(),
   };
 }
 

@@ -8,6 +8,8 @@
  */
 import Plotly from 'plotly.js/lib/core';
 import surface from 'plotly.js/lib/surface';
+import { frameSize, signalReady } from './floor-page.ts';
+import { glPixelRatio, plotColors } from '../../../src/plots/plotly.ts';
 import { surfaceLayout, surfaceTraces } from '../../../src/plots/figure5-traces.ts';
 import {
   computeSurface,
@@ -20,8 +22,7 @@ import { defaultState } from '../../../src/state/params.ts';
 
 Plotly.register([surface]);
 const q = new URLSearchParams(location.search);
-const width = Number(q.get('w')) || 640,
-  height = Number(q.get('h')) || 480;
+const { w: width, h: height } = frameSize(q, 640, 480);
 const s = defaultState();
 const params = { le: s.le, r: s.r, f: s.f, cutoff: s.cutoff };
 const computed = computeSurface(params);
@@ -35,14 +36,13 @@ const data = {
   marker: null,
 };
 const gd = document.getElementById('gd') as HTMLElement;
-// The site's WebGL pixel ratio (plots/plotly.ts), so both draw as many pixels.
-const plotGlPixelRatio = Math.min(2, Math.max(1, devicePixelRatio || 1));
+// The site's WebGL pixel ratio, so both draw as many pixels.
+const plotGlPixelRatio = glPixelRatio();
 const layout = {
-  ...surfaceLayout(data, { text: 'rgb(0, 0, 0)', grid: 'rgba(128, 128, 128, 0.35)' }),
+  ...surfaceLayout(data, plotColors(gd)),
   width,
   height,
 };
-void Plotly.react(gd, surfaceTraces(data), layout, { plotGlPixelRatio, displaylogo: false }).then(() => {
-  document.documentElement.dataset.ready = 'true';
-  document.documentElement.dispatchEvent(new CustomEvent('ready', { bubbles: true }));
-});
+void Plotly.react(gd, surfaceTraces(data), layout, { plotGlPixelRatio, displaylogo: false }).then(
+  signalReady,
+);

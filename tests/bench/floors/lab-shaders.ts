@@ -4,21 +4,15 @@
  * settings) in an empty page, in the squares `?w=&h=&s=` of the lab's canvas (as three.ts reads them).
  * Against bare three.js it prices the lab's shaders; the lab against it, the rest of the lab's page.
  */
-import { Camera, Mesh, Scene, WebGLRenderer } from 'three';
-import { drawIn, squaresFrom } from './squares.ts';
+import { Camera, Mesh, Scene } from 'three';
+import { drawIn, signalReady, sphereRenderer, squaresFrom } from './floor-page.ts';
 import { eyeDistance, sphereLighting } from '../../../src/scene/lighting.ts';
 import { createSphereMaterial, createViewportTriangle } from '../../../src/shaders/sphere-material.ts';
 import { setSpecular } from '../../../src/shaders/specular-uniforms.ts';
 import { defaultState } from '../../../src/state/params.ts';
 
 const q = new URLSearchParams(location.search);
-const w = Number(q.get('w')) || 900,
-  h = Number(q.get('h')) || 300;
-const canvas = document.getElementById('c') as HTMLCanvasElement;
-const renderer = new WebGLRenderer({ canvas, antialias: false });
-renderer.setPixelRatio(devicePixelRatio || 1);
-renderer.setSize(w, h);
-renderer.setScissorTest(true);
+const { renderer, w, h } = sphereRenderer(q);
 const s = defaultState();
 const materials = (['re', 'nh', 'error'] as const).map((model) => {
   const m = createSphereMaterial(model);
@@ -35,5 +29,4 @@ squaresFrom(q, w, h).forEach((square, k) => {
   mesh.material = materials[k] ?? mesh.material;
   renderer.render(scene, camera);
 });
-document.documentElement.dataset.ready = 'true';
-document.documentElement.dispatchEvent(new CustomEvent('ready', { bubbles: true }));
+signalReady();

@@ -6,19 +6,19 @@
  */
 import Plotly from 'plotly.js/lib/core';
 import surface from 'plotly.js/lib/surface';
+import { frameSize, signalReady } from './floor-page.ts';
+import { glPixelRatio } from '../../../src/plots/plotly.ts';
 import { computeSurface, surfaceArrays } from '../../../src/plots/surface-data.ts';
 import { defaultState } from '../../../src/state/params.ts';
 
 Plotly.register([surface]);
 const q = new URLSearchParams(location.search);
-const width = Number(q.get('w')) || 640,
-  height = Number(q.get('h')) || 480;
+const { w: width, h: height } = frameSize(q, 640, 480);
 const s = defaultState();
 const { x, y, z } = surfaceArrays(computeSurface({ le: s.le, r: s.r, f: s.f, cutoff: s.cutoff }));
 const gd = document.getElementById('gd') as HTMLElement;
-// The site's WebGL pixel ratio (plots/plotly.ts), so both draw as many pixels.
-const plotGlPixelRatio = Math.min(2, Math.max(1, devicePixelRatio || 1));
-void Plotly.react(gd, [{ type: 'surface', x, y, z }], { width, height }, { plotGlPixelRatio }).then(() => {
-  document.documentElement.dataset.ready = 'true';
-  document.documentElement.dispatchEvent(new CustomEvent('ready', { bubbles: true }));
-});
+// The site's WebGL pixel ratio, so both draw as many pixels.
+const plotGlPixelRatio = glPixelRatio();
+void Plotly.react(gd, [{ type: 'surface', x, y, z }], { width, height }, { plotGlPixelRatio }).then(
+  signalReady,
+);

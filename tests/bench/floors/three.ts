@@ -5,17 +5,11 @@
  * (`?s=x,y,side;…`, CSS px from the canvas' top left; without it, side by side). The root gets data-ready
  * and a `ready` event once the first frame is drawn, as the embed page's does.
  */
-import { BufferAttribute, BufferGeometry, Camera, Mesh, Scene, ShaderMaterial, WebGLRenderer } from 'three';
-import { drawIn, squaresFrom } from './squares.ts';
+import { BufferAttribute, BufferGeometry, Camera, Mesh, Scene, ShaderMaterial } from 'three';
+import { drawIn, signalReady, sphereRenderer, squaresFrom } from './floor-page.ts';
 
 const q = new URLSearchParams(location.search);
-const w = Number(q.get('w')) || 900,
-  h = Number(q.get('h')) || 300;
-const canvas = document.getElementById('c') as HTMLCanvasElement;
-const renderer = new WebGLRenderer({ canvas, antialias: false });
-renderer.setPixelRatio(devicePixelRatio || 1);
-renderer.setSize(w, h);
-renderer.setScissorTest(true);
+const { renderer, w, h } = sphereRenderer(q);
 const geometry = new BufferGeometry();
 geometry.setAttribute('position', new BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
 const material = new ShaderMaterial({
@@ -42,5 +36,4 @@ for (const square of squaresFrom(q, w, h)) {
   drawIn(renderer, square, h);
   renderer.render(scene, camera);
 }
-document.documentElement.dataset.ready = 'true';
-document.documentElement.dispatchEvent(new CustomEvent('ready', { bubbles: true }));
+signalReady();

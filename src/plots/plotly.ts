@@ -6,9 +6,8 @@
  */
 import type { PlotlyStatic } from 'plotly.js/lib/core';
 
-let loading: Promise<PlotlyStatic> | null = null,
-  loadingHeatmap: Promise<PlotlyStatic> | null = null,
-  loading3d: Promise<PlotlyStatic> | null = null;
+let loading: Promise<PlotlyStatic> | null = null;
+const withTraces = new Map<string, Promise<PlotlyStatic>>();
 
 /** The Plotly bundle (the core and its scatter: the curves), imported on first use and shared by the page. */
 export function loadPlotly(): Promise<PlotlyStatic> {
@@ -16,22 +15,27 @@ export function loadPlotly(): Promise<PlotlyStatic> {
   return loading;
 }
 
+/** The same Plotly with the traces of module `name` registered (once), imported by `load`. */
+function loadWith(name: string, load: () => Promise<{ default: object | object[] }>): Promise<PlotlyStatic> {
+  let P = withTraces.get(name);
+  if (!P) {
+    P = Promise.all([loadPlotly(), load()]).then(([plotly, m]) => {
+      plotly.register(Array.isArray(m.default) ? m.default : [m.default]);
+      return plotly;
+    });
+    withTraces.set(name, P);
+  }
+  return P;
+}
+
 /** The same Plotly with the heatmap and contour traces registered too (the 2-D maps). */
 export function loadPlotlyHeatmap(): Promise<PlotlyStatic> {
-  loadingHeatmap ??= Promise.all([loadPlotly(), import('./heatmap-traces.ts')]).then(([P, m]) => {
-    P.register(m.default);
-    return P;
-  });
-  return loadingHeatmap;
+  return loadWith('heatmap', () => import('./heatmap-traces.ts'));
 }
 
 /** The same Plotly with the 3-D surface trace registered too (Figure 5's 3-D view). */
 export function loadPlotly3d(): Promise<PlotlyStatic> {
-  loading3d ??= Promise.all([loadPlotly(), import('./surface-trace.ts')]).then(([P, m]) => {
-    P.register([m.default]);
-    return P;
-  });
-  return loading3d;
+  return loadWith('surface', () => import('./surface-trace.ts'));
 }
 
 /** The pixel ratio Plotly's WebGL scenes draw at here: the screen's, between 1 and 2. */

@@ -52,7 +52,7 @@ export function mountInOrder(
 ): ArticleMounts {
   const figures = figuresUnder(root);
   // Until drawn, each figure's place holds its size and says what it is drawing (placeholder.ts).
-  const placed = new Map([...figures].map(([el, name]) => [el, holdPlace(el, name)]));
+  const placed = new Map([...figures.keys()].map((el) => [el, holdPlace(el)]));
   const near = new Set<HTMLElement>();
   const started = new Map<HTMLElement, Promise<unknown>>();
   const start = (el: HTMLElement): Promise<unknown> => {

@@ -127,7 +127,7 @@ export interface PlaceholderMarkup {
   readonly status: string;
 }
 
-/** Figure `name`'s placeholder, which the build writes as HTML and ui/placeholder.ts as DOM. */
+/** Figure `name`'s placeholder, which the build writes into the article's HTML (ui/placeholder.ts removes it). */
 export function placeholderMarkup(name: FigureName): PlaceholderMarkup {
   const { title, reserve, busy } = PLACES[name];
   return {

@@ -1,41 +1,23 @@
 /**
- * What a figure's place shows while it is not drawn: its title and what it is computing, at about its
- * drawn size (figures/places.ts), busy for assistive technology; and, on a redraw that takes
- * longer than REDRAW_MARK_MS, a quiet mark on the figure until the redraw is done.
+ * A figure's place until it is drawn: the placeholder the build writes into the article (its title and what
+ * it is computing, at about its drawn size, busy for assistive technology; figures/places.ts), removed once
+ * the figure is drawn; and, on a redraw that takes longer than REDRAW_MARK_MS, a quiet mark on the figure
+ * until the redraw is done.
  */
-import { placeholderMarkup } from '../figures/places.ts';
 import { figureRow, type FigureName } from '../figures/registry.ts';
 
 /** How long a redraw may take before its figure shows that it is busy. */
 export const REDRAW_MARK_MS = 150;
 
-/** Writes figure `name`'s placeholder (figures/places.ts) into `el`; returns its box. */
-function writePlaceholder(el: HTMLElement, name: FigureName): HTMLElement {
-  const markup = placeholderMarkup(name);
-  for (const [key, value] of Object.entries(markup.attributes)) el.setAttribute(key, value);
-  for (const [key, value] of Object.entries(markup.style)) el.style.setProperty(key, value);
-  const box = document.createElement('div');
-  box.className = 'figure-placeholder';
-  const title = document.createElement('p');
-  title.className = 'figure-placeholder-title';
-  title.textContent = markup.title;
-  const status = document.createElement('p');
-  status.className = 'figure-placeholder-status';
-  status.setAttribute('role', 'status');
-  status.textContent = markup.status;
-  box.append(title, status);
-  el.prepend(box);
-  return box;
-}
-
-/** Holds `el`'s place for figure `name` until drawn (the build's placeholder, else a new one); returns its remover. */
-export function holdPlace(el: HTMLElement, name: FigureName): () => void {
-  // The placeholder is the figure's title and a role="status" line saying what is being computed, over its
-  // reserved room, with aria-busy="true"; the build writes it into the article's HTML (vite-plugins/
-  // article-html.ts). It is removed when the figure is drawn or a message takes its place.
-  const box = el.querySelector<HTMLElement>(':scope > .figure-placeholder') ?? writePlaceholder(el, name);
+/** Holds `el`'s place until its figure is drawn; returns the remover of its placeholder and busy mark. */
+export function holdPlace(el: HTMLElement): () => void {
+  // The placeholder (the figure's title and a role="status" line saying what is being computed, over its
+  // reserved room, with aria-busy="true") is in the article's HTML, written by the build
+  // (vite-plugins/figure-places.ts from figures/places.ts). It goes when the figure is drawn or a message
+  // takes its place.
+  const box = el.querySelector(':scope > .figure-placeholder');
   return () => {
-    box.remove();
+    box?.remove();
     el.removeAttribute('aria-busy');
   };
 }

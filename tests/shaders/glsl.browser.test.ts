@@ -183,8 +183,11 @@ describe('GLSL chunks agree with the math module', () => {
     });
   });
 
-  it('divergingColour: the colour map of colormap.ts, within 1e-5', async () => {
-    const es = [-400, -255, -100, -64, -16, -4, -0.5, 0, 0.5, 4, 16, 64, 100, 254.9, 255, 400];
+  it('divergingColour: the colour map of colormap.ts, within 1e-5 (every segment, each stop, out of range)', async () => {
+    // Every stop's error (x = 0 … 10: e = ±255·(x/5 − 1)²) and a sweep through every segment.
+    const stops = Array.from({ length: 11 }, (_, k) => Math.sign(k - 5) * 255 * (k / 5 - 1) ** 2);
+    const sweep = Array.from({ length: 103 }, (_, k) => -255 + 5 * k);
+    const es = [-400, -0.5, 0.5, 254.9, 400, ...stops, ...sweep];
     const out = await gpu('divergingColour', f32(es.map((e) => [e])));
     es.forEach((e, i) =>
       agree(

@@ -1,29 +1,29 @@
 /**
  * GLSL mirror of divergingColour (src/shaders/colormap.ts): a signed pixel error's RdBu colour, 0..1. The
- * two stops either side are picked by a chain of comparisons rather than by indexing a constant array:
- * the same values, and on a software GPU (SwiftShader) the signed error's sphere draws in about a third
- * less time this way.
+ * same piecewise-linear map, written as the first stop plus the first segment's slope times x plus, at
+ * each inner stop k, the change of slope there times max(x − k, 0): no branch and no lookup. On a
+ * software GPU (SwiftShader) the lab's three spheres draw in 16 ms instead of 18 with the stops picked by
+ * a chain of comparisons, and its first frame (the programs compiled) comes ~20 ms sooner.
  */
 import { DIVERGING } from '../colormap.ts';
 
 const n = DIVERGING.length;
-const stop = (k: number) => {
-  const c = DIVERGING[k] as readonly number[];
-  return `vec3(${c.map((v) => (v / 255).toFixed(6)).join(', ')})`;
-};
-// Stop k and k + 1 once x has passed stop k (k = 1 … n − 2), each overriding the one before.
-const picks = Array.from(
-  { length: n - 2 },
-  (_, j) => `  if (k >= ${(j + 1).toFixed(1)}) { lo = ${stop(j + 1)}; hi = ${stop(j + 2)}; }`,
-).join('\n');
+const colour = (k: number) => (DIVERGING[k] as readonly number[]).map((v) => v / 255);
+/** The slope of segment k (stop k to stop k + 1), per unit of x. */
+const slope = (k: number) => colour(k + 1).map((v, i) => v - (colour(k)[i] as number));
+const vec3 = (c: readonly number[]) => `vec3(${c.map((v) => v.toFixed(8)).join(', ')})`;
+// At stop k (k = 1 … n − 2) the slope changes from segment k − 1's to segment k's.
+const kinks = Array.from({ length: n - 2 }, (_, j) => {
+  const change = slope(j + 1).map((v, i) => v - (slope(j)[i] as number));
+  return `  c += ${vec3(change)} * max(x - ${(j + 1).toFixed(1)}, 0.0);`;
+}).join('\n');
 
 export default /* glsl */ `
 vec3 divergingColour(float e) {
   float a = clamp(e / 255.0, -1.0, 1.0);
   float x = (0.5 + 0.5 * sign(a) * sqrt(abs(a))) * ${(n - 1).toFixed(1)};
-  float k = min(floor(x), ${(n - 2).toFixed(1)});
-  vec3 lo = ${stop(0)}, hi = ${stop(1)};
-${picks}
-  return mix(lo, hi, x - k);
+  vec3 c = ${vec3(colour(0))} + ${vec3(slope(0))} * x;
+${kinks}
+  return c;
 }
 `;

@@ -75,28 +75,37 @@ function evenAngles(count: number, out?: Float64Array): Float64Array {
   return a;
 }
 
-/** Figure 5's grid for nPhi × nTheta samples (reusing `out`'s arrays when they fit), with cos φ and sin φ per column. */
-export function surfaceGrid(
-  nPhi: number,
-  nTheta: number,
-  out?: ErrorSurface,
-): ErrorSurface & { cosPhi: Float64Array; sinPhi: Float64Array } {
+/** Figure 5's grid angles for nPhi × nTheta samples (reusing `out`'s arrays when they fit), with cos φ and sin φ per column. */
+function gridAngles(nPhi: number, nTheta: number, out?: ErrorSurface) {
   integerInRange('nPhi', nPhi, 2, 1 << 14);
   integerInRange('nTheta', nTheta, 2, 1 << 14);
   const phiDeg = evenAngles(nPhi, out?.phiDeg),
     thetaDeg = evenAngles(nTheta, out?.thetaDeg);
-  const z = out?.z.length === nPhi * nTheta ? out.z : new Float32Array(nPhi * nTheta);
   const cosPhi = new Float64Array(nPhi),
     sinPhi = new Float64Array(nPhi);
   for (let i = 0; i < nPhi; i++) {
     cosPhi[i] = cosDeg(phiDeg[i] as number);
     sinPhi[i] = sinDeg(phiDeg[i] as number);
   }
-  return { phiDeg, thetaDeg, z, cosPhi, sinPhi };
+  return { phiDeg, thetaDeg, cosPhi, sinPhi };
 }
 
-/** What every row shares: the light's x and z, the R.E exponent, the cut-off, and the R·E below which (R·E)^r < 1e-30. */
-interface RowScene {
+/** The samples' array of an nPhi × nTheta surface: `out`'s when it fits. */
+function samplesFor(nPhi: number, nTheta: number, out?: ErrorSurface): Float32Array {
+  return out?.z.length === nPhi * nTheta ? out.z : new Float32Array(nPhi * nTheta);
+}
+
+/** Figure 5's grid for nPhi × nTheta samples (reusing `out`'s arrays when they fit), with cos φ and sin φ per column. */
+export function surfaceGrid(
+  nPhi: number,
+  nTheta: number,
+  out?: ErrorSurface,
+): ErrorSurface & { cosPhi: Float64Array; sinPhi: Float64Array } {
+  return { ...gridAngles(nPhi, nTheta, out), z: samplesFor(nPhi, nTheta, out) };
+}
+
+/** What every sample shares: the light's x and z, the R.E exponent, the cut-off, and the R·E below which (R·E)^r < 1e-30. */
+export interface SampleScene {
   lx: number;
   lz: number;
   r: number;
@@ -105,66 +114,89 @@ interface RowScene {
 }
 
 /**
- * One row of Figure 5's surface, θ fixed (sin θ = st), written at `row` and at its mirror row. N·H =
- * sin θ·cos(φ − φ_H) factors, so (N·H)^n = (sin θ)^n·cos^n(φ − φ_H) is the row's stN times the column's
- * cosN[i]: one power per sample, for R·E.
+ * R·E at the normal [nx, ·, nz] (nx = −sin θ cos φ, nz = sin θ sin φ), clamped to 1, or NaN where the
+ * cut-off zeroes the sample (N·L ≤ 0). Unchecked (an inner-loop kernel), as sampleY.
  */
-function errorRow(
-  z: Float32Array,
-  row: number,
-  mirror: number,
-  st: number,
-  stN: number,
-  grid: { cosPhi: Float64Array; sinPhi: Float64Array; cosN: Float64Array },
-  s: RowScene,
-): void {
-  const { cosPhi, sinPhi, cosN } = grid;
-  const { lx, lz, r, cutoff, reCut } = s;
-  for (let i = 0; i < cosPhi.length; i++) {
-    const nx = -st * (cosPhi[i] as number),
-      nz = st * (sinPhi[i] as number);
-    const nl = nx * lx + nz * lz;
-    // R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1 where it is formed (a rounding to
-    // 1 + ε, raised to a huge exponent, would overflow).
-    const re = Math.min(1, 2 * nz * nl - lz);
-    // (R·E)^r below 1e-30 (re ≤ reCut) is taken as 0, which spares the power over most of a narrow lobe's surface.
-    const y =
-      cutoff && nl <= 0 ? 0 : 255 * ((re > reCut ? clampedPow(re, r) : 0) - stN * (cosN[i] as number));
-    z[row + i] = y;
-    z[mirror + i] = y;
-  }
+export function reflectedDot(nx: number, nz: number, s: SampleScene): number {
+  const nl = nx * s.lx + nz * s.lz;
+  // R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1 where it is formed (a rounding to
+  // 1 + ε, raised to a huge exponent, would overflow).
+  return s.cutoff && nl <= 0 ? NaN : Math.min(1, 2 * nz * nl - s.lz);
 }
 
-/** Figure 5: Y = 255((R·E)^r − (N·H)^{fr}) on an nPhi × nTheta grid of the paper's frame. */
-export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): ErrorSurface {
-  // No N·L cut-off unless asked. [L,E] = 180° uses the limit H = [−1, 0, 0]. Y is even in cos θ (it depends
-  // on N only through N·L and N·E), so rows θ and 180° − θ are computed once. Pass `out` to reuse its
-  // arrays.
-  const { leDeg, r, n, nPhi, nTheta, cutoff } = surfaceOptions(options);
-  const { phiDeg, thetaDeg, z, cosPhi, sinPhi } = surfaceGrid(nPhi, nTheta, out);
+/**
+ * Figure 5's Y = 255((R·E)^r − (N·H)^n) from R·E (reflectedDot) and (N·H)^n, before the surface's float32
+ * rounding: 0 where cut off, and (R·E)^r below 1e-30 (R·E ≤ reCut) taken as 0, which spares the power over
+ * most of a narrow lobe's surface. The one sample formula of errorSurface and its statistics.
+ */
+export function sampleY(re: number, nhN: number, s: SampleScene): number {
+  if (re !== re) return 0;
+  return 255 * ((re > s.reCut ? clampedPow(re, s.r) : 0) - nhN);
+}
+
+/**
+ * Figure 5's scene for `o` (checked): its grid angles, the sample scene, cos^n(φ − φ_H) per column, and
+ * sin θ and (sin θ)^n per computed row (θ ≤ 90°: Y is even in cos θ, so rows θ and 180° − θ are one).
+ */
+export function surfaceScene(o: SurfaceOptions, out?: ErrorSurface) {
+  // No N·L cut-off unless asked. [L,E] = 180° uses the limit H = [−1, 0, 0].
+  const { leDeg, r, n, nPhi, nTheta, cutoff } = surfaceOptions(o);
+  const { phiDeg, thetaDeg, cosPhi, sinPhi } = gridAngles(nPhi, nTheta, out);
   // L = [−sin a, 0, cos a] and N·H = N·(L+E)/|L+E| with (L+E)/|L+E| = [−sin(a/2), 0, cos(a/2)], exact up
   // to a = 180° (and exact at 0°, 90°, 180°: at 180° N·L = −N_z must not round above 0 on the border).
   const lx = 0 - sinDeg(leDeg),
     lz = cosDeg(leDeg),
     hx = 0 - sinDeg(leDeg / 2),
     hz = cosDeg(leDeg / 2);
-  // cos^n(φ − φ_H) per column, cos(φ − φ_H) = N·H / sin θ clamped to 1 as N·H is.
+  // N·H = sin θ·cos(φ − φ_H) factors, so (N·H)^n = (sin θ)^n·cos^n(φ − φ_H) is a row's factor times a
+  // column's, cos(φ − φ_H) = N·H / sin θ clamped to 1 as N·H is.
   const cosN = new Float64Array(nPhi);
   for (let i = 0; i < nPhi; i++) {
     cosN[i] = clampedPow(Math.min(1, -(cosPhi[i] as number) * hx + (sinPhi[i] as number) * hz), n);
   }
-  const grid = { cosPhi, sinPhi, cosN },
-    scene = { lx, lz, r, cutoff, reCut: r > 0 ? negligibleBelow(r) : -Infinity };
-  const half = nTheta >> 1;
-  for (let j = 0; j < nTheta - half; j++) {
-    const st = sinDeg(thetaDeg[j] as number);
-    errorRow(z, j * nPhi, (nTheta - 1 - j) * nPhi, st, clampedPow(st, n), grid, scene);
+  const rows = nTheta - (nTheta >> 1);
+  const rowSin = new Float64Array(rows),
+    rowSinN = new Float64Array(rows);
+  for (let j = 0; j < rows; j++) {
+    rowSin[j] = sinDeg(thetaDeg[j] as number);
+    rowSinN[j] = clampedPow(rowSin[j] as number, n);
+  }
+  const scene: SampleScene = { lx, lz, r, cutoff, reCut: r > 0 ? negligibleBelow(r) : -Infinity };
+  return { phiDeg, thetaDeg, cosPhi, sinPhi, cosN, rowSin, rowSinN, scene };
+}
+
+/** Figure 5: Y = 255((R·E)^r − (N·H)^{fr}) on an nPhi × nTheta grid of the paper's frame. */
+export function errorSurface(options: SurfaceOptions, out?: ErrorSurface): ErrorSurface {
+  // Pass `out` to reuse its arrays. Each row θ ≤ 90° is written at its mirror row 180° − θ too.
+  const { phiDeg, thetaDeg, cosPhi, sinPhi, cosN, rowSin, rowSinN, scene } = surfaceScene(options, out);
+  const nPhi = phiDeg.length,
+    nTheta = thetaDeg.length,
+    z = samplesFor(nPhi, nTheta, out);
+  for (let j = 0; j < rowSin.length; j++) {
+    const st = rowSin[j] as number,
+      stN = rowSinN[j] as number;
+    const row = j * nPhi,
+      mirror = (nTheta - 1 - j) * nPhi;
+    for (let i = 0; i < nPhi; i++) {
+      const re = reflectedDot(-st * (cosPhi[i] as number), st * (sinPhi[i] as number), scene);
+      const y = sampleY(re, stN * (cosN[i] as number), scene);
+      z[row + i] = y;
+      z[mirror + i] = y;
+    }
   }
   return { phiDeg, thetaDeg, z };
 }
 
+/** The paper's last section: a surface's mean and standard deviation (and its range). */
+export interface SurfaceStats {
+  mean: number;
+  std: number;
+  min: number;
+  max: number;
+}
+
 /** The paper's last section: mean and standard deviation of a surface's samples (and their range). */
-export function surfaceStats(z: ArrayLike<number>): { mean: number; std: number; min: number; max: number } {
+export function surfaceStats(z: ArrayLike<number>): SurfaceStats {
   if (z.length === 0) throw new RangeError('surfaceStats needs at least one sample');
   let sum = 0,
     min = Infinity,

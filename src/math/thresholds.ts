@@ -4,7 +4,7 @@
  * of Figure 5's surface (the paper's last section) reaches one. Both by a scan for the first crossing,
  * then regula falsi (firstCrossing): neither error need be monotone.
  */
-import { errorSurface, surfaceStats, type ErrorSurface } from './pixel-error.ts';
+import { errorSurfaceStats, errorSurfaceStdEstimate, powerTable } from './surface-stats.ts';
 import { maxPixelError } from './maxima.ts';
 import { firstCrossing } from './minimise.ts';
 import { exponent, finite, inRange } from './validate.ts';
@@ -23,6 +23,9 @@ export function coplanarExponentAt(level: number, f = 4, rMin = 1, rMax = 1000):
   return lr === null ? null : Math.exp(lr);
 }
 
+/** Steps of the R.E power's table for leWhereStdReaches' estimates: its bounds shrink as the square. */
+const POWER_STEPS = 2048;
+
 /** The paper's last section: the smallest [L,E] where the standard deviation of Figure 5's surface crosses `level`. */
 export function leWhereStdReaches(
   level: number,
@@ -38,10 +41,16 @@ export function leWhereStdReaches(
   exponent('r', r);
   exponent('f', f);
   inRange('grid', grid, 2, 4096);
-  let out: ErrorSurface | undefined;
+  // Each point's side of the level from the estimate where its proven bound decides it (most of the
+  // scan), from the exact statistics otherwise (near the crossing): the same sides as the exact ones.
+  const table = r > 0 ? powerTable(r, POWER_STEPS) : null;
   const std = (le: number) => {
-    out = errorSurface({ leDeg: le, r, f, nPhi: grid, nTheta: grid, cutoff }, out);
-    return surfaceStats(out.z).std - level;
+    const o = { leDeg: le, r, f, nPhi: grid, nTheta: grid, cutoff };
+    if (table) {
+      const e = errorSurfaceStdEstimate(o, table);
+      if (Math.abs(e.std - level) > e.bound) return e.std - level;
+    }
+    return errorSurfaceStats(o).std - level;
   };
   return firstCrossing(std, 0, 180, 12, 0.02);
 }

@@ -113,33 +113,28 @@ export interface SampleScene {
   reCut: number;
 }
 
-/**
- * R·E at the normal [nx, ·, nz] (nx = −sin θ cos φ, nz = sin θ sin φ), clamped to 1, or NaN where the
- * cut-off zeroes the sample (N·L ≤ 0). Unchecked (an inner-loop kernel), as sampleY.
- */
+/** R·E at the normal [nx, ·, nz], clamped to 1, or NaN where the cut-off zeroes the sample (N·L ≤ 0). */
 export function reflectedDot(nx: number, nz: number, s: SampleScene): number {
+  // nx = −sin θ cos φ, nz = sin θ sin φ. Unchecked (an inner-loop kernel), as sampleY.
   const nl = nx * s.lx + nz * s.lz;
   // R·E = L·M = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1 where it is formed (a rounding to
   // 1 + ε, raised to a huge exponent, would overflow).
   return s.cutoff && nl <= 0 ? NaN : Math.min(1, 2 * nz * nl - s.lz);
 }
 
-/**
- * Figure 5's Y = 255((R·E)^r − (N·H)^n) from R·E (reflectedDot) and (N·H)^n, before the surface's float32
- * rounding: 0 where cut off, and (R·E)^r below 1e-30 (R·E ≤ reCut) taken as 0, which spares the power over
- * most of a narrow lobe's surface. The one sample formula of errorSurface and its statistics.
- */
+/** Figure 5's Y = 255((R·E)^r − (N·H)^n) from R·E (reflectedDot) and (N·H)^n: errorSurface's one sample formula. */
 export function sampleY(re: number, nhN: number, s: SampleScene): number {
+  // Before the surface's float32 rounding; shared with its statistics (surface-stats.ts). 0 where cut off,
+  // and (R·E)^r below 1e-30 (R·E ≤ reCut) taken as 0, which spares the power over most of a narrow lobe's
+  // surface.
   if (re !== re) return 0;
   return 255 * ((re > s.reCut ? clampedPow(re, s.r) : 0) - nhN);
 }
 
-/**
- * Figure 5's scene for `o` (checked): its grid angles, the sample scene, cos^n(φ − φ_H) per column, and
- * sin θ and (sin θ)^n per computed row (θ ≤ 90°: Y is even in cos θ, so rows θ and 180° − θ are one).
- */
+/** Figure 5's scene for `o` (checked): grid angles, sample scene, cos^n(φ − φ_H) per column, sin θ and (sin θ)^n per row. */
 export function surfaceScene(o: SurfaceOptions, out?: ErrorSurface) {
-  // No N·L cut-off unless asked. [L,E] = 180° uses the limit H = [−1, 0, 0].
+  // The rows computed are θ ≤ 90°: Y is even in cos θ (it depends on N only through N·L and N·E), so rows
+  // θ and 180° − θ are one. No N·L cut-off unless asked. [L,E] = 180° uses the limit H = [−1, 0, 0].
   const { leDeg, r, n, nPhi, nTheta, cutoff } = surfaceOptions(o);
   const { phiDeg, thetaDeg, cosPhi, sinPhi } = gridAngles(nPhi, nTheta, out);
   // L = [−sin a, 0, cos a] and N·H = N·(L+E)/|L+E| with (L+E)/|L+E| = [−sin(a/2), 0, cos(a/2)], exact up

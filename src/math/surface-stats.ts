@@ -120,12 +120,9 @@ export function powerTable(r: number, steps: number): PowerTable {
  */
 const POW_SLACK = 1e-12;
 
-/**
- * (R·E)^r as clampedPow computes it, for R·E = xv in (t.from, 1], bounded from the table: the midpoint of
- * the chord and the tangent on the step holding xv, returned, and half their distance plus slack, written
- * into half[at].
- */
+/** Bounds on clampedPow(xv, r) for xv in (t.from, 1] from the table: returns their midpoint, writes their half-width into half[at]. */
 export function powerBounds(t: PowerTable, xv: number, half: Float64Array, at: number): number {
+  // The bounds are the chord and the tangent on the step holding xv; the half-width includes the slack.
   const { entries } = t;
   // The step's index to within one (the product rounds), then the step that holds xv.
   let k = STRIDE * Math.min(t.steps - 1, Math.floor((xv - t.from) * t.perStep));
@@ -144,17 +141,15 @@ export interface StdEstimate {
   bound: number;
 }
 
-/** |fround(y) − y| for |y| ≤ 255: half a float32 ulp at 255. */
+/** A bound on |fround(y) − y| for |y| ≤ 255: 2^−24·|y| (float32's relative rounding). */
 const FLOAT32_ROUNDING = 255 * 2 ** -24;
 /** A bound on the rounding of a standard deviation from sums of squares at |Y| ≤ 255, either way (NOTES.md). */
 const STD_ROUNDING = 2e-4;
 
-/**
- * errorSurfaceStats(options).std to within `bound`, proven: each sample's R.E power taken as the midpoint
- * of powerBounds' bounds on `table` (for options.r); the standard deviation moves by at most the root
- * mean square of the samples' moves (NOTES.md).
- */
+/** errorSurfaceStats(options).std to within `bound`, proven, each R.E power from `table` (made for options.r). */
 export function errorSurfaceStdEstimate(options: SurfaceOptions, table: PowerTable): StdEstimate {
+  // Each sample's R.E power is the midpoint of powerBounds' bounds; the standard deviation moves by at
+  // most the root mean square of the samples' moves (NOTES.md).
   const grid = surfaceScene(options);
   if (grid.scene.r !== table.r)
     throw new RangeError(`the power table is for r = ${table.r}, not ${grid.scene.r}`);

@@ -67,42 +67,101 @@ function reKinkTheta(lx: number, lz: number, cp: number, sp: number): number {
   return q > 0 && q < 1 ? Math.asin(Math.sqrt(q)) : NaN;
 }
 
-/** The θ rule on [0, π/2] graded on the lobe width w, split at an R·E kink (NaN: none): sin θ and the weights. */
-function thetaRule(w: number, kink: number): { st: Float64Array; w: Float64Array } {
-  const tx: number[] = [],
-    tw: number[] = [];
-  nodes(breaks(0, Math.PI / 2, Math.PI / 2, w, Number.isNaN(kink) ? [0] : [0, kink]), tx, tw);
-  const st = new Float64Array(tx.length);
-  for (let j = 0; j < tx.length; j++) st[j] = Math.sin(tx[j] as number);
-  return { st, w: Float64Array.from(tw) };
+/** A θ rule on [0, π/2]: its breakpoints, and sin θ, its log and the weight at each node (ORDER per panel, in order). */
+interface ThetaRule {
+  br: number[];
+  st: Float64Array;
+  logSt: Float64Array;
+  w: Float64Array;
 }
 
-/** RmsNodes being filled: its arrays grown by doubling, `count` of their entries used. */
+/** The θ rule on the breakpoints `br`, its panels' nodes copied from `base` where it has the same panel. */
+function thetaRuleOn(br: readonly number[], base?: ThetaRule): ThetaRule {
+  const gl = gaussLegendre(ORDER);
+  const panels = br.length - 1;
+  const st = new Float64Array(panels * ORDER),
+    logSt = new Float64Array(panels * ORDER),
+    w = new Float64Array(panels * ORDER);
+  for (let p = 0, b = 0; p < panels; p++) {
+    const lo = br[p] as number,
+      hi = br[p + 1] as number;
+    // The base panel starting at lo, if any (both lists are sorted).
+    while (base && b < base.br.length && (base.br[b] as number) < lo) b++;
+    if (base && base.br[b] === lo && base.br[b + 1] === hi) {
+      for (let k = 0; k < ORDER; k++) {
+        st[p * ORDER + k] = base.st[b * ORDER + k] as number;
+        logSt[p * ORDER + k] = base.logSt[b * ORDER + k] as number;
+        w[p * ORDER + k] = base.w[b * ORDER + k] as number;
+      }
+      continue;
+    }
+    const mid = (lo + hi) / 2,
+      half = (hi - lo) / 2;
+    for (let k = 0; k < ORDER; k++) {
+      st[p * ORDER + k] = Math.sin(mid + half * (gl.x[k] as number));
+      logSt[p * ORDER + k] = Math.log(st[p * ORDER + k] as number);
+      w[p * ORDER + k] = half * (gl.w[k] as number);
+    }
+  }
+  return { br: br as number[], st, logSt, w };
+}
+
+/** breaks(a, b, c, s, [...kinks, k]) from `br` = breaks(a, b, c, s, kinks): br merged with k's points (no sort). */
+function withKink(br: readonly number[], k: number, s: number): number[] {
+  const a = br[0] as number,
+    b = br[br.length - 1] as number;
+  const d1 = s * RATIO,
+    d2 = d1 * RATIO,
+    d3 = d2 * RATIO;
+  // The points breaks pushes for a kink (RATIO^j·s on each side, j = 1 … LEVELS), in increasing order.
+  const extra = [k - d1, k - d2, k - d3, k, k + d3, k + d2, k + d1].filter((p) => p >= a && p <= b);
+  const out: number[] = [];
+  for (let i = 0, j = 0; i < br.length || j < extra.length;) {
+    const p =
+      j >= extra.length || (i < br.length && (br[i] as number) <= (extra[j] as number))
+        ? br[i++]
+        : extra[j++];
+    if (out.length === 0 || (p as number) > (out[out.length - 1] as number)) out.push(p as number);
+  }
+  return out;
+}
+
+/** The θ rule on [0, π/2] graded on the lobe width w, split at an R·E kink (NaN: none), sharing `base`'s panels. */
+function thetaRule(w: number, kink: number, base?: ThetaRule): ThetaRule {
+  // Nodes and weights as nodes() lays them out on breaks(0, π/2, π/2, w, [0, kink]); only the panels
+  // about the kink differ from the rule without one (base, on breaks(0, π/2, π/2, w, [0])), so the
+  // others (and their sines) are copied.
+  if (Number.isNaN(kink)) return base ?? thetaRuleOn(breaks(0, Math.PI / 2, Math.PI / 2, w, [0]));
+  const br = base ? withKink(base.br, kink, w) : breaks(0, Math.PI / 2, Math.PI / 2, w, [0, kink]);
+  return thetaRuleOn(br, base);
+}
+
+/** RmsNodes being filled: arrays of a capacity the caller bounds, `count` of their entries used. */
 class NodeBuffer {
-  w = new Float64Array(1 << 14);
-  a = new Float64Array(1 << 14);
-  logNh = new Float64Array(1 << 14);
+  w: Float64Array;
+  a: Float64Array;
+  logNh: Float64Array;
   count = 0;
+
+  constructor(capacity: number) {
+    [this.w, this.a, this.logNh] = [0, 1, 2].map(() => new Float64Array(capacity)) as [
+      Float64Array,
+      Float64Array,
+      Float64Array,
+    ];
+  }
 
   /** Appends a node. */
   push(w: number, a: number, logNh: number): void {
-    if (this.count === this.w.length) {
-      const grow = (x: Float64Array) => {
-        const y = new Float64Array(2 * x.length);
-        y.set(x);
-        return y;
-      };
-      [this.w, this.a, this.logNh] = [grow(this.w), grow(this.a), grow(this.logNh)];
-    }
     this.w[this.count] = w;
     this.a[this.count] = a;
     this.logNh[this.count++] = logNh;
   }
 
-  /** The nodes pushed, as RmsNodes. */
+  /** The nodes pushed, as RmsNodes (views of the buffer's arrays). */
   done(): RmsNodes {
     const n = this.count;
-    return { w: this.w.slice(0, n), a: this.a.slice(0, n), logNh: this.logNh.slice(0, n) };
+    return { w: this.w.subarray(0, n), a: this.a.subarray(0, n), logNh: this.logNh.subarray(0, n) };
   }
 }
 
@@ -125,26 +184,31 @@ export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsN
     pw: number[] = [];
   nodes(breaks(0, Math.PI, phiH, w, phiKinks), px, pw);
   // θ ∈ [0, π/2] only: Y is even in N_y = cos θ (weights doubled); the pole θ = 0 is N·H = 0. The rows
-  // without an R·E kink share one θ rule.
+  // without an R·E kink share one θ rule; a kink adds at most 7 breakpoints, so 7 panels.
   const shared = thetaRule(w, NaN),
-    out = new NodeBuffer();
+    out = new NodeBuffer(px.length * (shared.st.length + 7 * ORDER));
   for (let i = 0; i < px.length; i++) {
     const cp = Math.cos(px[i] as number),
       sp = Math.sin(px[i] as number),
       wp = 2 * (pw[i] as number);
     const kink = reKinkTheta(lx, lz, cp, sp);
-    const rule = Number.isNaN(kink) ? shared : thetaRule(w, kink);
+    const rule = Number.isNaN(kink) ? shared : thetaRule(w, kink, shared);
+    // N·H = sin θ·cos(φ − φ_H) with H = [−sin(a/2), 0, cos(a/2)]: its log is log sin θ (the rule's) plus
+    // the meridian's log cos(φ − φ_H), both clamped to 1 (log 0) as N·H is.
+    const c = -cp * hx + sp * hz,
+      logC = c > 0 ? Math.log(c) : -Infinity;
     for (let j = 0; j < rule.st.length; j++) {
       const st = rule.st[j] as number;
       const nx = -st * cp,
         nz = st * sp;
-      // R·E = 2(N·E)(N·L) − L·E with E = [0, 0, 1]; N·H with H = [−sin(a/2), 0, cos(a/2)], clamped to 1.
-      // (R·E)^r below 1e-30 is taken as 0, as nhTerm takes (N·H)^n.
+      // R·E = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1. (R·E)^r below 1e-30 is taken as 0, as
+      // nhTerm takes (N·H)^n.
       const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
-        nh = Math.min(1, nx * hx + nz * hz);
+        nh = st * c;
       const a = re > reCut ? 255 * clampedPow(re, r) : 0;
       if (a === 0 && nh <= dropBelow) continue;
-      out.push(wp * (rule.w[j] as number) * st, a, nh > 0 ? Math.log(nh) : -Infinity);
+      const logNh = nh > 0 ? Math.min(0, (rule.logSt[j] as number) + logC) : -Infinity;
+      out.push(wp * (rule.w[j] as number) * st, a, logNh);
     }
   }
   return out.done();

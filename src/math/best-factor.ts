@@ -110,10 +110,18 @@ function bestForRms(leDeg: number, r: number): BestFactor {
   // The guess: the large-r 'max' optimum 4cos([L,E]/2), at least 0.7, raised for small r (measured within
   // 40% of the RMS optimum over [L,E] and r; Newton's steps do the rest).
   const guess = Math.log(Math.max(0.7, bestFactorLimit(leDeg).f) * (1 + 1 / (2 * r)));
-  const { x, at } = minimiseBySlope((t) => rmsSlopes(nodes, r, t), lo, hi, 1e-9, guess);
-  const f = Math.exp(x);
-  return { f, error: Math.sqrt(at.s / (2 * Math.PI)), fLow: f, fHigh: f };
+  const { x, at } = minimiseBySlope((t) => rmsSlopes(nodes, r, t), lo, hi, NEWTON_LAST, guess);
+  // The last Newton step (at most NEWTON_LAST) is taken on the quadratic model instead of evaluated: x to
+  // O(step²) and S to O(step³), both far below 1e-12 relative.
+  const step = at.d2s > 0 ? -at.ds / at.d2s : 0;
+  const last = Math.abs(step) <= NEWTON_LAST && x + step >= lo && x + step <= hi;
+  const f = Math.exp(last ? x + step : x),
+    s = last ? at.s + (at.ds * step) / 2 : at.s;
+  return { f, error: Math.sqrt(s / (2 * Math.PI)), fLow: f, fHigh: f };
 }
+
+/** The Newton step in log f below which bestFactor's 'rms' search takes it on the model (NOTES.md). */
+const NEWTON_LAST = 1e-5;
 
 /** The f minimising the largest |Y| ('max', Table 3's measure) or the RMS of Y ('rms'), and that error. */
 export function bestFactor(leDeg: number, r: number, metric: 'max' | 'rms' = 'max'): BestFactor {

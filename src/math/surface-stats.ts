@@ -149,19 +149,21 @@ const STD_ROUNDING = 2e-4;
 /** errorSurfaceStats(options).std to within `bound`, proven, each R.E power from `table` (made for options.r). */
 export function errorSurfaceStdEstimate(options: SurfaceOptions, table: PowerTable): StdEstimate {
   // Each sample's R.E power is the midpoint of powerBounds' bounds; the standard deviation moves by at
-  // most the root mean square of the samples' moves (NOTES.md).
+  // most the root mean square of the samples' moves (NOTES.md). Only the samples that may take the power
+  // are visited; the others of a row are summed from the columns' sums (columnsByReach).
   const grid = surfaceScene(options);
   if (grid.scene.r !== table.r)
     throw new RangeError(`the power table is for r = ${table.r}, not ${grid.scene.r}`);
   const nPhi = grid.cosPhi.length,
     nTheta = grid.thetaDeg.length;
   const row = new Float64Array(4),
-    c = firstSample(grid);
+    c = firstSample(grid),
+    columns = columnsByReach(grid);
   let sum = 0,
     squares = 0,
     moves = 0;
   for (let j = 0; j < grid.rowSin.length; j++) {
-    estimateRow(grid, j, c, table, row);
+    estimateRow(grid, j, c, table, columns, row);
     const weight = 2 * j === nTheta - 1 ? 1 : 2;
     sum += weight * (row[0] as number);
     squares += weight * (row[1] as number);
@@ -173,39 +175,107 @@ export function errorSurfaceStdEstimate(options: SurfaceOptions, table: PowerTab
   return { std, bound: Math.sqrt(moves / count) + STD_ROUNDING };
 }
 
+/**
+ * The columns of a scene by how far R·E reaches in them: R·E = sin²θ·G − L_z with G = 2 sin φ·(N·L / sin θ),
+ * so a row takes the power only in the columns of largest G. `order` lists the columns that are not cut
+ * off by G, largest first, with G and the suffix sums of cos^n(φ − φ_H) and its square in that order;
+ * `cut` counts the columns the cut-off zeroes (N·L / sin θ clearly ≤ 0), `border` lists those too close to
+ * its edge to tell (visited in every row).
+ */
+interface ColumnsByReach {
+  order: Int32Array;
+  reach: Float64Array;
+  sum1: Float64Array;
+  sum2: Float64Array;
+  cut: number;
+  border: number[];
+}
+
+/** The scene's ColumnsByReach (ties in the cut-off's sign: |N·L / sin θ| ≤ 1e-9 counts as the border). */
+function columnsByReach(g: ReturnType<typeof surfaceScene>): ColumnsByReach {
+  const { cosPhi, sinPhi, cosN, scene } = g;
+  const kept: number[] = [],
+    border: number[] = [];
+  let cut = 0;
+  const reachOf = new Float64Array(cosPhi.length);
+  for (let i = 0; i < cosPhi.length; i++) {
+    const a = -(cosPhi[i] as number) * scene.lx + (sinPhi[i] as number) * scene.lz;
+    reachOf[i] = 2 * (sinPhi[i] as number) * a;
+    if (!scene.cutoff || a > 1e-9) kept.push(i);
+    else if (a < -1e-9) cut++;
+    else border.push(i);
+  }
+  kept.sort((p, q) => (reachOf[q] as number) - (reachOf[p] as number));
+  const n = kept.length,
+    order = Int32Array.from(kept),
+    reach = new Float64Array(n),
+    sum1 = new Float64Array(n + 1),
+    sum2 = new Float64Array(n + 1);
+  for (let k = n - 1; k >= 0; k--) {
+    const i = order[k] as number,
+      cn = cosN[i] as number;
+    reach[k] = reachOf[i] as number;
+    sum1[k] = (sum1[k + 1] as number) + cn;
+    sum2[k] = (sum2[k + 1] as number) + cn * cn;
+  }
+  return { order, reach, sum1, sum2, cut, border };
+}
+
+/** How many of `reach` (largest first) exceed `limit`. */
+function countAbove(reach: Float64Array, limit: number): number {
+  let lo = 0,
+    hi = reach.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if ((reach[mid] as number) > limit) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
 /** Row j of errorSurfaceStdEstimate: Σ(y − c), Σ(y − c)² of its estimated samples y and Σe² of their bounds e, into out[0..2]. */
 function estimateRow(
   g: ReturnType<typeof surfaceScene>,
   j: number,
   c: number,
   table: PowerTable,
+  cols: ColumnsByReach,
   out: Float64Array,
 ): void {
-  const { cosPhi, sinPhi, cosN, scene } = g;
+  const { scene } = g;
   const st = g.rowSin[j] as number,
     stN = g.rowSinN[j] as number;
+  // The columns that may take the power: R·E = st²·G − L_z > cut, with 1e-12 to spare for R·E's
+  // rounding (the pole row, st = 0, is visited whole).
+  const visit =
+    st > 0 ? countAbove(cols.reach, (scene.reCut + scene.lz - 1e-12) / (st * st)) : cols.order.length;
   let sum = 0,
     squares = 0,
-    moves = 0,
-    exact = 0;
-  for (let i = 0; i < cosPhi.length; i++) {
-    const re = reflectedDot(-st * (cosPhi[i] as number), st * (sinPhi[i] as number), scene);
-    const nhN = stN * (cosN[i] as number);
-    let y: number;
+    moves = 0;
+  for (let k = 0; k < visit + cols.border.length; k++) {
+    const i = k < visit ? (cols.order[k] as number) : (cols.border[k - visit] as number);
+    const re = reflectedDot(-st * (g.cosPhi[i] as number), st * (g.sinPhi[i] as number), scene);
+    const nhN = stN * (g.cosN[i] as number);
+    let y: number,
+      e = FLOAT32_ROUNDING;
     if (re > scene.reCut) {
       // out[3] receives the power's half-width.
       y = 255 * (powerBounds(table, re, out, 3) - nhN);
-      const e = 255 * (out[3] as number) + FLOAT32_ROUNDING;
-      moves += e * e;
+      e += 255 * (out[3] as number);
     } else {
       // Cut off (NaN) or no power, as sampleY: the sample itself, up to its float32 rounding.
       y = sampleY(re, nhN, scene);
-      exact++;
     }
     sum += y - c;
     squares += (y - c) * (y - c);
+    moves += e * e;
   }
-  out[0] = sum;
-  out[1] = squares;
-  out[2] = moves + exact * FLOAT32_ROUNDING * FLOAT32_ROUNDING;
+  // The rest: y = −255·stN·cos^n(φ − φ_H) (no power), and 0 in the columns cut off.
+  const rest = cols.order.length - visit,
+    ry = -255 * stN * (cols.sum1[visit] as number),
+    ry2 = 255 * 255 * stN * stN * (cols.sum2[visit] as number);
+  const zeros = cols.cut;
+  out[0] = sum + ry - c * rest - c * zeros;
+  out[1] = squares + ry2 - 2 * c * ry + c * c * rest + c * c * zeros;
+  out[2] = moves + rest * FLOAT32_ROUNDING * FLOAT32_ROUNDING;
 }

@@ -7,11 +7,7 @@ import { onNextFrame } from './frame.ts';
 
 /** Keeps `el` keyboard-focusable exactly while it scrolls; returns the function that stops watching. */
 export function keyboardScrollable(el: HTMLElement): () => void {
-  const check = onNextFrame(() => {
-    const scrolls = el.scrollHeight > el.clientHeight + 1 || el.scrollWidth > el.clientWidth + 1;
-    if (scrolls) el.tabIndex = 0;
-    else el.removeAttribute('tabindex');
-  });
+  const check = onNextFrame(() => keyStop(el, scrolls(el)));
   const request = check.request;
   const size = new ResizeObserver(request);
   size.observe(el);
@@ -28,4 +24,15 @@ export function keyboardScrollable(el: HTMLElement): () => void {
     size.disconnect();
     content.disconnect();
   };
+}
+
+/** Whether `el`'s content overflows it (reads its layout). */
+export function scrolls(el: HTMLElement): boolean {
+  return el.scrollHeight > el.clientHeight + 1 || el.scrollWidth > el.clientWidth + 1;
+}
+
+/** Makes `el` a tab stop (tabindex 0) when `stop`, else removes its tabindex. */
+export function keyStop(el: HTMLElement, stop: boolean): void {
+  if (stop) el.tabIndex = 0;
+  else el.removeAttribute('tabindex');
 }

@@ -1,7 +1,8 @@
 /**
  * The article's entry: one state for the page, read from the URL and written back to it; the shared
  * controls, the scrubbable and live numbers of the prose, and every figure mounted lazily from its
- * [data-figure] placeholder, the first one in view first (article/mount-order.ts).
+ * [data-figure] placeholder, the first one in view first and before the rest of the start-up
+ * (article/mount-order.ts).
  */
 import 'katex/dist/katex.min.css';
 import './styles.css';
@@ -40,46 +41,61 @@ showTheme(state.theme);
 store.subscribe((s, changed) => {
   if (changed.has('theme')) showTheme(s.theme);
 });
-document.getElementById('controls')?.append(
-  createControls(
-    CONTROL_PARAMS,
-    store,
-    'Settings',
-    ARTICLE_FIGURES.map((f) => figureRow(f).follows),
-  ).element,
-  settingsActions(store, PAGE_PARAMS),
-);
-const urlNotes = document.getElementById('url-notes');
-if (urlNotes) showUrlNotes(urlNotes, notes);
-watchEquations(document);
-bindScrubs(document, store);
-const writeUrl = (step: number | null) =>
-  history.replaceState(
-    null,
-    '',
-    `${location.pathname}${withPresent(formatParams(store.get(), PAGE_PARAMS), step)}${location.hash}`,
+
+/**
+ * The rest of the page's start-up, run once the first figure in view is on screen (or at once for a
+ * presentation, whose figure is its own): the shared controls, the URL notes, the equations' scroll
+ * boxes, the scrubbable and live numbers of the prose (their places hold an ellipsis until then), the URL
+ * kept in step with the state, and the page's tools.
+ */
+function startUp(): void {
+  document.getElementById('controls')?.append(
+    createControls(
+      CONTROL_PARAMS,
+      store,
+      'Settings',
+      ARTICLE_FIGURES.map((f) => figureRow(f).follows),
+    ).element,
+    settingsActions(store, PAGE_PARAMS),
   );
-const presenter = createPresenter(store, writeUrl);
-store.subscribe(() => writeUrl(presenter.step));
-// The live numbers before the first paint (filled later they would move the text under the reader; the
-// slow ones wait for idle time anyway); the first figure in view next, and the embedding guide once it is
-// on screen.
-bindLiveNumbers(document, store);
+  const urlNotes = document.getElementById('url-notes');
+  if (urlNotes) showUrlNotes(urlNotes, notes);
+  watchEquations(document);
+  bindScrubs(document, store);
+  const writeUrl = (step: number | null) =>
+    history.replaceState(
+      null,
+      '',
+      `${location.pathname}${withPresent(formatParams(store.get(), PAGE_PARAMS), step)}${location.hash}`,
+    );
+  const presenter = createPresenter(store, writeUrl);
+  store.subscribe(() => writeUrl(presenter.step));
+  bindLiveNumbers(document, store);
+  // The page's own tools, under the settings: Present and Print.
+  const tools = document.createElement('div');
+  tools.className = 'page-tools';
+  tools.append(
+    presentButton(presenter),
+    bindPrint(() => mounts.all()),
+  );
+  document.querySelector('.panel')?.append(tools);
+  if (presentAt.step !== null) presenter.start(presentAt.step);
+}
+
 // A figure's own settings (the lab's lobes and light azimuth, Figure 5's view) get a Reset of their own.
 const own = (name: FigureName) => figureRow(name).follows.filter((n) => !CONTROL_PARAMS.includes(n));
+// The first figure in view is mounted before anything else; the rest of the start-up and the embedding
+// guide once it is on screen.
+let started = false;
+const startOnce = () => {
+  if (!started) startUp();
+  started = true;
+};
 const mounts = mountInOrder(document, store, own, () => {
+  startOnce();
   const docs = document.getElementById('embed-docs');
   if (docs) renderEmbedDocs(docs);
   const elementDocs = document.getElementById('embed-element-docs');
   if (elementDocs) renderElementDocs(elementDocs);
 });
-
-// The page's own tools, under the settings: Present and Print.
-const tools = document.createElement('div');
-tools.className = 'page-tools';
-tools.append(
-  presentButton(presenter),
-  bindPrint(() => mounts.all()),
-);
-document.querySelector('.panel')?.append(tools);
-if (presentAt.step !== null) presenter.start(presentAt.step);
+if (presentAt.step !== null) startOnce();

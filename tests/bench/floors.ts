@@ -11,7 +11,8 @@
  * (performance.now() in the page). Last, a 3 s drag of r (an input every 16 ms) on the article with
  * Figure 5 on screen, and its longest frame.
  * Run: npx tsx tests/bench/floors.ts (also part of npm run bench); `npx tsx tests/bench/floors.ts lab` (or
- * `surface`) times only the lab (or Figure 5), its floor and its split.
+ * `surface`) times only the lab (or Figure 5), its floor and its split, and `first` only the article's
+ * first figure in view against it alone in the embed page.
  */
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -179,18 +180,25 @@ async function surfacePages(site: string, floors: string, context: BrowserContex
   };
 }
 
+/** The article and its first figure in view alone in the embed page (that figure's name read from the article). */
+async function firstPages(site: string, context: BrowserContext) {
+  const first = (await onScreen(context, `${site}index.html`, null)).key;
+  console.log(`  the article's first figure in view: ${first}`);
+  return {
+    first,
+    pages: {
+      article: () => onScreen(context, `${site}index.html`, first),
+      alone: () => onScreen(context, `${site}embed.html?fig=${first}`, 'page'),
+    },
+  };
+}
+
 /** Times each pair of pages (ours, its floor) interleaved, RUNS times after a warm-up; returns the medians. */
 async function loads(site: string, floors: string, context: BrowserContext) {
   const lab = await labPages(site, floors, context);
   const surface = await surfacePages(site, floors, context);
-  const first = (await onScreen(context, `${site}index.html`, null)).key;
-  console.log(`  the article's first figure in view: ${first}`);
-  const m = await medians({
-    ...lab,
-    article: () => onScreen(context, `${site}index.html`, first),
-    alone: () => onScreen(context, `${site}embed.html?fig=${first}`, 'page'),
-    ...surface,
-  });
+  const { first, pages } = await firstPages(site, context);
+  const m = await medians({ ...lab, ...pages, ...surface });
   return { m, first };
 }
 
@@ -280,6 +288,14 @@ function labSplit(m: { lab: number; three: number; labShaders: number }): string
   return `      split: the lab's three materials alone in an empty page ${ms(m.labShaders)}, ${x(m.labShaders, m.three)} bare three.js (the shaders); the lab ${x(m.lab, m.labShaders)} that (the rest of its page)`;
 }
 
+/** The first figure's line: the article's time to it against its time alone in the embed page, beside the budget. */
+function firstCheck(m: { article: number; alone: number }, first: string): [boolean, string] {
+  return [
+    m.article / m.alone <= BUDGET.first,
+    `the article's first figure (${first}) vs it alone in the embed page: ${(m.article / m.alone).toFixed(2)}× (${ms(m.article)} vs ${ms(m.alone)}; budget ≤ ${BUDGET.first}×)`,
+  ];
+}
+
 /** Figure 5's line: its ratio to Plotly's bare surface beside the budget. */
 function surfaceCheck(m: { surface: number; plotly: number }): [boolean, string] {
   return [
@@ -300,8 +316,18 @@ function verdicts(checks: [boolean, string][]): boolean {
   return checks.every(([pass]) => pass);
 }
 
-/** Times only the lab (`lab`) or Figure 5 (`surface`) against its floor and prints its split; returns whether it held its budget. */
-export async function benchOneFloor(which: 'lab' | 'surface'): Promise<boolean> {
+/**
+ * Times only the lab (`lab`) or Figure 5 (`surface`) against its floor and prints its split, or the
+ * article's first figure against it alone (`first`); returns whether it held its budget.
+ */
+export async function benchOneFloor(which: 'lab' | 'surface' | 'first'): Promise<boolean> {
+  if (which === 'first')
+    return withSite(async (site, browser) => {
+      const { first, pages } = await firstPages(site, browser.context);
+      const pass = verdicts([firstCheck(await medians(pages), first)]);
+      console.log(`      on screen = ready + the next frame, medians of ${RUNS} interleaved loads`);
+      return pass;
+    });
   const floors = await serveFloors();
   try {
     return await withSite(async (site, browser) => {
@@ -332,10 +358,7 @@ export async function benchFloors(): Promise<boolean> {
       const d = await drag(site, browser.context);
       const checks: [boolean, string][] = [
         labCheck(m),
-        [
-          m.article / m.alone <= BUDGET.first,
-          `the article's first figure (${first}) vs it alone in the embed page: ${(m.article / m.alone).toFixed(2)}× (${ms(m.article)} vs ${ms(m.alone)}; budget ≤ ${BUDGET.first}×)`,
-        ],
+        firstCheck(m, first),
         surfaceCheck(m),
         [
           d.max <= BUDGET.dragMs,
@@ -357,7 +380,7 @@ export async function benchFloors(): Promise<boolean> {
 
 if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
   const only = process.argv[2];
-  if (only !== undefined && only !== 'lab' && only !== 'surface')
-    throw new Error(`floors.ts: unknown argument ${only} (lab, surface, or none for all)`);
+  if (only !== undefined && only !== 'lab' && only !== 'surface' && only !== 'first')
+    throw new Error(`floors.ts: unknown argument ${only} (lab, surface, first, or none for all)`);
   process.exitCode = (await (only === undefined ? benchFloors() : benchOneFloor(only))) ? 0 : 1;
 }

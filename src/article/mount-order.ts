@@ -4,7 +4,7 @@
  * other figures mount as they come within a screen of the viewport, one at a time, nearest first. So
  * nothing (near figures, Plotly's load, the embedding guide) competes with the figure the reader sees.
  */
-import { isFigureName, type FigureName } from '../figures/registry.ts';
+import { figureRow, isFigureName, type FigureName } from '../figures/registry.ts';
 import type { Store } from '../state/store.ts';
 import { showMessage } from '../ui/message.ts';
 import type { ParamName } from '../state/params.ts';
@@ -92,7 +92,6 @@ export function mountInOrder(
     },
     { rootMargin: NEAR },
   );
-  const first = [...figures.keys()].find((el) => distance(el) === 0 && el.getBoundingClientRect().height > 0);
   const rest = () => {
     afterFirst();
     for (const el of figures.keys()) if (!started.has(el)) io.observe(el);
@@ -107,8 +106,23 @@ export function mountInOrder(
     );
     if (next) void start(next);
   });
-  if (first === undefined) rest();
-  else void start(first).then(frameDone).then(rest);
+  // Opened at its top, the page's first place is the one in view: its module loads during that frame (a
+  // failure to load is the mount's to report).
+  const lead = [...figures.values()][0];
+  if (lead !== undefined && location.hash === '' && scrollY === 0)
+    figureRow(lead)
+      .load()
+      .catch(() => undefined);
+  // The first figure in view is looked for once the first frame is done: measured sooner, before the
+  // browser has found which sections are out of view (content-visibility, styles.css), the whole article
+  // would be laid out for it.
+  void frameDone().then(() => {
+    const first = [...figures.keys()].find(
+      (el) => distance(el) === 0 && el.getBoundingClientRect().height > 0,
+    );
+    if (first === undefined) rest();
+    else void start(first).then(frameDone).then(rest);
+  });
   return {
     now: async (el) => {
       if (figures.has(el)) await start(el);

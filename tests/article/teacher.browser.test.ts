@@ -68,15 +68,21 @@ describe('a teacher reading the article', () => {
       expect(
         await page.locator('.equation > .katex-display + .equation-number').count(),
       ).toBeGreaterThanOrEqual(18);
-      const places = await page.evaluate(() =>
-        [...document.querySelectorAll<HTMLElement>('[data-figure]')].map((el) => {
+      // Each place measured in view, as the reader meets it: a section away from the viewport is not laid
+      // out yet (content-visibility, styles.css).
+      const places = await page.evaluate(async () => {
+        const frame = () => new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+        const measured = [];
+        for (const el of document.querySelectorAll<HTMLElement>('[data-figure]')) {
+          el.scrollIntoView({ block: 'center' });
+          await frame();
           const style = getComputedStyle(el);
           const reserve = parseFloat(
             style.getPropertyValue(innerWidth < 700 ? '--reserve-phone' : '--reserve'),
           );
           const aspect = parseFloat(style.getPropertyValue('--reserve-aspect'));
           const box = el.getBoundingClientRect();
-          return {
+          measured.push({
             name: el.dataset.figure ?? '?',
             title: el.querySelector('.figure-placeholder-title')?.textContent ?? '',
             status: el.querySelector('.figure-placeholder [role="status"]')?.textContent ?? '',
@@ -84,9 +90,10 @@ describe('a teacher reading the article', () => {
             label: el.ariaLabel,
             height: box.height,
             room: aspect > 0 ? box.width / aspect : reserve,
-          };
-        }),
-      );
+          });
+        }
+        return measured;
+      });
       expect(places.length).toBeGreaterThanOrEqual(15);
       for (const p of places) {
         expect(p.title.length, p.name).toBeGreaterThan(10);
@@ -231,21 +238,27 @@ describe('a teacher reading the article', () => {
   }) => {
     await page.setViewportSize({ width: 375, height: 800 });
     await page.goto(article());
+    // Each row read in view, as the reader scrolls past it: a box is marked once its section is laid out
+    // (content-visibility, styles.css).
     const read = () =>
-      page.evaluate(() =>
-        [...document.querySelectorAll<HTMLElement>('.equation')].map((row) => {
+      page.evaluate(async () => {
+        const rows = [];
+        for (const row of document.querySelectorAll<HTMLElement>('.equation')) {
+          row.scrollIntoView({ block: 'center' });
+          await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
           const box = row.querySelector<HTMLElement>('.katex-display') as HTMLElement;
           const num = row.querySelector<HTMLElement>('.equation-number');
-          return {
+          rows.push({
             wide: box.scrollWidth > box.clientWidth + 1,
             tab: box.tabIndex,
             label: box.getAttribute('aria-label') ?? '',
             cut: box.dataset.cut ?? '',
             number: num?.textContent ?? '',
             numberRight: num ? num.getBoundingClientRect().right : 0,
-          };
-        }),
-      );
+          });
+        }
+        return rows;
+      });
     // The boxes are marked a frame after start-up, which on a loaded machine may be seconds after load.
     await expect
       .poll(async () => (await read()).filter((e) => e.wide && e.tab === 0 && e.cut).length, {

@@ -35,6 +35,22 @@ function figuresUnder(root: ParentNode): Map<HTMLElement, FigureName> {
   return figures;
 }
 
+/**
+ * The first figure in view, looked for once the first frame is done: measured sooner, before the browser
+ * has found which sections are out of view (content-visibility, styles.css), the whole article would be
+ * laid out for it. Opened at its top, the page's first place is the one in view: its module loads during
+ * that frame (a failure to load is the mount's to report).
+ */
+async function firstInView(figures: Map<HTMLElement, FigureName>): Promise<HTMLElement | undefined> {
+  const lead = [...figures.values()][0];
+  if (lead !== undefined && location.hash === '' && scrollY === 0)
+    figureRow(lead)
+      .load()
+      .catch(() => undefined);
+  await frameDone();
+  return [...figures.keys()].find((el) => distance(el) === 0 && el.getBoundingClientRect().height > 0);
+}
+
 /** The article's figures, mounted in order, and the ways to mount one or all of them sooner. */
 export interface ArticleMounts {
   /** Mounts `el`'s figure now if it has not started, and resolves when it is drawn. */
@@ -106,20 +122,7 @@ export function mountInOrder(
     );
     if (next) void start(next);
   });
-  // Opened at its top, the page's first place is the one in view: its module loads during that frame (a
-  // failure to load is the mount's to report).
-  const lead = [...figures.values()][0];
-  if (lead !== undefined && location.hash === '' && scrollY === 0)
-    figureRow(lead)
-      .load()
-      .catch(() => undefined);
-  // The first figure in view is looked for once the first frame is done: measured sooner, before the
-  // browser has found which sections are out of view (content-visibility, styles.css), the whole article
-  // would be laid out for it.
-  void frameDone().then(() => {
-    const first = [...figures.keys()].find(
-      (el) => distance(el) === 0 && el.getBoundingClientRect().height > 0,
-    );
+  void firstInView(figures).then((first) => {
     if (first === undefined) rest();
     else void start(first).then(frameDone).then(rest);
   });

@@ -74,10 +74,7 @@ function startUp(): void {
   // The page's own tools, under the settings: Present and Print.
   const tools = document.createElement('div');
   tools.className = 'page-tools';
-  tools.append(
-    presentButton(presenter),
-    bindPrint(() => mounts.all()),
-  );
+  tools.append(presentButton(presenter), printButton);
   document.querySelector('.panel')?.append(tools);
   if (presentAt.step !== null) presenter.start(presentAt.step);
 }
@@ -98,4 +95,6 @@ const mounts = mountInOrder(document, store, own, () => {
   const elementDocs = document.getElementById('embed-element-docs');
   if (elementDocs) renderElementDocs(elementDocs);
 });
+// Printing is bound at once: a print asked for sooner still waits for every figure to be drawn.
+const printButton = bindPrint(() => mounts.all());
 if (presentAt.step !== null) startOnce();

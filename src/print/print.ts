@@ -31,6 +31,7 @@ export function bindPrint(mountRest: () => Promise<void>): HTMLButtonElement {
   media.addEventListener('change', (e) => {
     if (e.matches) void prepare();
   });
+  if (media.matches) void prepare();
   addEventListener('beforeprint', () => {
     void prepare();
     snapshotAll(document);

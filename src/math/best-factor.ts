@@ -100,15 +100,16 @@ function bestForMax(leDeg: number, r: number): BestFactor {
 }
 
 /**
- * The 'rms' metric: the zero of d(∫ Y² dΩ)/d log f by safeguarded Newton steps over factorRange (the RMS is
- * unimodal in f, tested), on one rule fine enough for f = 16, from a guess near the optimum.
+ * The 'rms' metric: the zero of d(∫ Y² dΩ)/d log f by safeguarded Halley steps (the third derivative costs
+ * no exp more than the first two: one evaluation fewer than Newton's at [L,E] near 180°) over factorRange
+ * (the RMS is unimodal in f, tested), on one rule fine enough for f = 16, from a guess near the optimum.
  */
 function bestForRms(leDeg: number, r: number): BestFactor {
   const range = factorRange(leDeg);
   const nodes = rmsNodes(leDeg, r, range[1] * r, range[0] * r);
   const [lo, hi] = range.map(Math.log) as [number, number];
   // The guess: the large-r 'max' optimum 4cos([L,E]/2), at least 0.7, raised for small r (measured within
-  // 40% of the RMS optimum over [L,E] and r; Newton's steps do the rest).
+  // 40% of the RMS optimum over [L,E] and r; Halley's steps do the rest).
   const guess = Math.log(Math.max(0.7, bestFactorLimit(leDeg).f) * (1 + 1 / (2 * r)));
   const { x, at } = minimiseBySlope((t) => rmsSlopes(nodes, r, t), lo, hi, NEWTON_LAST, guess);
   // The last Newton step (at most NEWTON_LAST) is taken on the quadratic model instead of evaluated: x to

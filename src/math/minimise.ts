@@ -226,11 +226,22 @@ export function firstCrossing(
   return null;
 }
 
-/** A function's value and its first two derivatives at a point. */
+/** A function's value and its first two derivatives at a point, and optionally its third. */
 export interface Slopes {
   s: number;
   ds: number;
   d2s: number;
+  d3s?: number;
+}
+
+/** The step to the zero of g′ from a point: Halley's (cubic convergence) given g‴, else Newton's; NaN where g″ ≤ 0. */
+function slopeStep(v: Slopes): number {
+  if (!(v.d2s > 0)) return NaN;
+  const newton = -v.ds / v.d2s;
+  if (v.d3s === undefined) return newton;
+  // Halley: −2g′g″ / (2g″² − g′g‴), the Newton step when the denominator has the wrong sign.
+  const den = 2 * v.d2s * v.d2s - v.ds * v.d3s;
+  return den > 0 ? (-2 * v.ds * v.d2s) / den : newton;
 }
 
 /** The x in [lo, hi] minimising a smooth unimodal g given with its derivatives, to |Δx| ≤ tol, and g there. */
@@ -241,8 +252,8 @@ export function minimiseBySlope(
   tol: number,
   guess = (lo + hi) / 2,
 ): { x: number; at: Slopes } {
-  // Newton steps from the guess, kept inside the bracket where g′ changes sign (bisection when a step
-  // leaves it or g″ ≤ 0). Until a point is seen on one side, that side's end of [lo, hi] stands in for it
+  // Newton steps (Halley's when g gives g‴) from the guess, kept inside the bracket where g′ changes sign
+  // (bisection when a step leaves it or g″ ≤ 0). Until a point is seen on one side, that side's end of [lo, hi] stands in for it
   // (g′ < 0 left of the minimum and > 0 right of it, g being unimodal); a step past such an end checks
   // it: the end is the answer when g rises from lo (falls to hi). The x returned is the last one
   // evaluated, within tol of the next step.
@@ -256,8 +267,8 @@ export function minimiseBySlope(
     if (v.ds === 0) return { x, at: v };
     if (v.ds < 0) [a, seenA] = [x, true];
     else [b, seenB] = [x, true];
-    const newton = v.d2s > 0 ? x - v.ds / v.d2s : NaN;
-    // A Newton step within tol (down to one that rounds to x itself) is convergence.
+    const newton = x + slopeStep(v);
+    // A step within tol (down to one that rounds to x itself) is convergence.
     if (Math.abs(newton - x) <= tol) return { x, at: v };
     if (!seenA && newton <= lo) {
       const end = g(lo);

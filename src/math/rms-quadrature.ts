@@ -231,14 +231,19 @@ export function rmsOnNodes(q: RmsNodes, n: number): number {
   return Math.sqrt(total / (2 * Math.PI));
 }
 
-/** S(x) = ∫ Y² dΩ on the nodes for n = r·e^x (x = log f), and its first two derivatives in x. */
-export function rmsSlopes(q: RmsNodes, r: number, x: number): { s: number; ds: number; d2s: number } {
-  // One exp per node: with b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ.
+/** S(x) = ∫ Y² dΩ on the nodes for n = r·e^x (x = log f), and its first three derivatives in x. */
+export function rmsSlopes(
+  q: RmsNodes,
+  r: number,
+  x: number,
+): { s: number; ds: number; d2s: number; d3s: number } {
+  // One exp per node: with b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ, d²Y/dn² = −bλ², d³Y/dn³ = −bλ³.
   const n = r * Math.exp(x),
     logCut = Math.log(negligibleBelow(n));
   let s = 0,
     s1 = 0,
-    s2 = 0;
+    s2 = 0,
+    s3 = 0;
   for (let k = 0; k < q.w.length; k++) {
     const w = q.w[k] as number,
       lam = q.logNh[k] as number;
@@ -246,9 +251,12 @@ export function rmsSlopes(q: RmsNodes, r: number, x: number): { s: number; ds: n
       y = (q.a[k] as number) - b;
     s += w * y * y;
     if (b === 0) continue;
-    s1 -= 2 * w * y * b * lam;
-    s2 += 2 * w * b * lam * lam * (b - y);
+    const wbl = 2 * w * b * lam,
+      wbl2 = wbl * lam;
+    s1 -= wbl * y;
+    s2 += wbl2 * (b - y);
+    s3 += wbl2 * lam * (3 * b - y);
   }
-  // d/dx = n·d/dn, d²/dx² = n²·d²/dn² + n·d/dn.
-  return { s, ds: n * s1, d2s: n * n * s2 + n * s1 };
+  // d/dx = n·d/dn: d²/dx² = n²·d²/dn² + n·d/dn, d³/dx³ = n³·d³/dn³ + 3n²·d²/dn² + n·d/dn.
+  return { s, ds: n * s1, d2s: n * n * s2 + n * s1, d3s: n * n * n * s3 + 3 * n * n * s2 + n * s1 };
 }

@@ -25,6 +25,27 @@ describe('minimiseBySlope', () => {
     }
   });
 
+  it("takes Halley's steps given g‴: the same minimum in fewer calls than Newton's", () => {
+    // g = x⁴/4 + x²/2 − 2x (convex, least where x³ + x = 2, at x = 1): Newton's error squares at each
+    // step, Halley's cubes.
+    const quartic =
+      (third: boolean, calls: { n: number }) =>
+      (x: number): Slopes => {
+        calls.n++;
+        const v = { s: x ** 4 / 4 + x ** 2 / 2 - 2 * x, ds: x ** 3 + x - 2, d2s: 3 * x ** 2 + 1 };
+        return third ? { ...v, d3s: 6 * x } : v;
+      };
+    for (const guess of [-2, 0, 0.4, 1.6, 2.5]) {
+      const newton = { n: 0 },
+        halley = { n: 0 };
+      const a = minimiseBySlope(quartic(false, newton), -3, 3, 1e-12, guess);
+      const b = minimiseBySlope(quartic(true, halley), -3, 3, 1e-12, guess);
+      expect(Math.abs(a.x - 1), `guess ${guess}`).toBeLessThanOrEqual(1e-12);
+      expect(Math.abs(b.x - 1), `guess ${guess}`).toBeLessThanOrEqual(1e-12);
+      expect(halley.n, `guess ${guess}`).toBeLessThan(newton.n);
+    }
+  });
+
   it('keeps to the bracket when Newton steps would leave it (g″ ≤ 0 far from the minimum)', () => {
     // g = −exp(−(x − 1)²): concave beyond |x − 1| > 1/√2, so Newton alone would head the wrong way.
     const g = (x: number): Slopes => {

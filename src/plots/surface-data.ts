@@ -73,17 +73,21 @@ export function errorAt(phiDeg: number, thetaDeg: number, p: SurfaceParams): num
 
 /** The hover's numbers for every sample: customdata[j][i] = [N_x, N_y, N_z, ρ, ν] at (x[i], y[j]). */
 export function hoverCustomdata(s: ErrorSurface, leDeg: number): number[][][] {
-  // They depend on [L,E] only, so a change of r, f or the cut-off reuses them.
-  const rows: number[][][] = [];
-  for (const theta of s.thetaDeg) {
-    const row: number[][] = [];
-    for (const phi of s.phiDeg) {
-      const { n, rhoDeg, nuDeg } = normalInfo(phi, theta, leDeg);
-      row.push([n[0], n[1], n[2], rhoDeg, nuDeg]);
-    }
-    rows.push(row);
-  }
-  return rows;
+  // They depend on [L,E] only, so a change of r, f or the cut-off reuses them. normalInfo's numbers, with
+  // the frame's L and H and the sines and cosines of each φ and θ taken once (normalInfo takes them per
+  // normal: a quarter of a second for Figure 5's grid): N(φ, 90°) = [−cos φ, 0, sin φ] and
+  // N(90°, θ) = [−0, cos θ, sin θ] exactly, so N(φ, θ) = [−sin θ cos φ, cos θ, sin θ sin φ] is the same.
+  lightInFrame(L, leDeg);
+  halfVectorInFrame(H, leDeg);
+  const equator = Array.from(s.phiDeg, (phi) => normalFromAngles([0, 0, 0], phi, 90));
+  const n: vec3.Vec3 = [0, 0, 0];
+  return Array.from(s.thetaDeg, (theta) => {
+    const [, ct, st] = normalFromAngles([0, 0, 0], 90, theta);
+    return equator.map(([mc, , sp]) => {
+      vec3.set(n, 0 - st * (0 - mc), ct, st * sp);
+      return [n[0], n[1], n[2], acosDeg(reDot(L, n, EYE)), acosDeg(vec3.dot(n, H))];
+    });
+  });
 }
 
 /** rows[j][i] → out[i][j], for the customdata of Plotly's surface trace. */

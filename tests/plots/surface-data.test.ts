@@ -89,6 +89,22 @@ describe('hoverCustomdata', () => {
     const { n, rhoDeg: rho, nuDeg: nu } = normalInfo(s.phiDeg[3] as number, s.thetaDeg[2] as number, 90);
     expect(c[2]?.[3]).toEqual([n[0], n[1], n[2], rho, nu]);
   });
+
+  it("is normalInfo's numbers exactly at every sample of Figure 5's grid, at [L,E] 0°, 37°, 90°, 180°", () => {
+    for (const le of [0, 37, 90, 180]) {
+      const s = computeSurface({ le, r: 10, f: 4, cutoff: false });
+      const c = hoverCustomdata(s, le);
+      let differ = 0;
+      s.thetaDeg.forEach((theta, j) =>
+        s.phiDeg.forEach((phi, i) => {
+          const { n, rhoDeg, nuDeg } = normalInfo(phi, theta, le);
+          const got = c[j]?.[i] ?? [];
+          if (![n[0], n[1], n[2], rhoDeg, nuDeg].every((v, k) => Object.is(v, got[k]))) differ++;
+        }),
+      );
+      expect(differ, `[L,E] ${le}`).toBe(0);
+    }
+  });
 });
 
 describe('transpose', () => {

@@ -67,7 +67,7 @@ function reKinkTheta(lx: number, lz: number, cp: number, sp: number): number {
   return q > 0 && q < 1 ? Math.asin(Math.sqrt(q)) : NaN;
 }
 
-/** A θ rule on [0, π/2]: its breakpoints, and sin θ, its log and the weight at each node (ORDER per panel, in order). */
+/** A θ rule: its breakpoints, and sin θ, its log and the weight at each node (ORDER per panel, in order). */
 interface ThetaRule {
   br: number[];
   st: Float64Array;
@@ -75,26 +75,16 @@ interface ThetaRule {
   w: Float64Array;
 }
 
-/** The θ rule on the breakpoints `br`, its panels' nodes copied from `base` where it has the same panel. */
-function thetaRuleOn(br: readonly number[], base?: ThetaRule): ThetaRule {
+/** The θ rule on the breakpoints `br`, laid out as nodes() lays them out. */
+function thetaRuleOn(br: readonly number[]): ThetaRule {
   const gl = gaussLegendre(ORDER);
   const panels = br.length - 1;
   const st = new Float64Array(panels * ORDER),
     logSt = new Float64Array(panels * ORDER),
     w = new Float64Array(panels * ORDER);
-  for (let p = 0, b = 0; p < panels; p++) {
+  for (let p = 0; p < panels; p++) {
     const lo = br[p] as number,
       hi = br[p + 1] as number;
-    // The base panel starting at lo, if any (both lists are sorted).
-    while (base && b < base.br.length && (base.br[b] as number) < lo) b++;
-    if (base && base.br[b] === lo && base.br[b + 1] === hi) {
-      for (let k = 0; k < ORDER; k++) {
-        st[p * ORDER + k] = base.st[b * ORDER + k] as number;
-        logSt[p * ORDER + k] = base.logSt[b * ORDER + k] as number;
-        w[p * ORDER + k] = base.w[b * ORDER + k] as number;
-      }
-      continue;
-    }
     const mid = (lo + hi) / 2,
       half = (hi - lo) / 2;
     for (let k = 0; k < ORDER; k++) {
@@ -106,34 +96,39 @@ function thetaRuleOn(br: readonly number[], base?: ThetaRule): ThetaRule {
   return { br: br as number[], st, logSt, w };
 }
 
-/** breaks(a, b, c, s, [...kinks, k]) from `br` = breaks(a, b, c, s, kinks): br merged with k's points (no sort). */
-function withKink(br: readonly number[], k: number, s: number): number[] {
+/**
+ * The θ rule on breaks(0, π/2, π/2, s, [0, k]) as three parts: the shared rule's (breaks(0, π/2, π/2, s,
+ * [0])) panels before `from` and from `to` on, and between them `local`, the panels a kink at k splits.
+ */
+interface KinkedRule {
+  from: number;
+  to: number;
+  local: ThetaRule;
+}
+
+/** The panels of `shared` that a kink at θ = k (in (0, π/2)) splits, and the rule on them split there. */
+function kinkedRule(shared: ThetaRule, k: number, s: number): KinkedRule {
+  const br = shared.br;
   const a = br[0] as number,
     b = br[br.length - 1] as number;
   const d1 = s * RATIO,
     d2 = d1 * RATIO,
     d3 = d2 * RATIO;
-  // The points breaks pushes for a kink (RATIO^j·s on each side, j = 1 … LEVELS), in increasing order.
+  // The points breaks pushes for a kink (RATIO^j·s on each side, j = 1 … LEVELS), in increasing order;
+  // the shared panels they fall in, from the last breakpoint at or below the first to the first at or
+  // above the last, are merged with them.
   const extra = [k - d1, k - d2, k - d3, k, k + d3, k + d2, k + d1].filter((p) => p >= a && p <= b);
-  const out: number[] = [];
-  for (let i = 0, j = 0; i < br.length || j < extra.length;) {
+  let from = 0;
+  while ((br[from + 1] as number) <= (extra[0] as number)) from++;
+  let to = from;
+  while ((br[to] as number) < (extra[extra.length - 1] as number)) to++;
+  const merged: number[] = [];
+  for (let i = from, j = 0; i <= to || j < extra.length;) {
     const p =
-      j >= extra.length || (i < br.length && (br[i] as number) <= (extra[j] as number))
-        ? br[i++]
-        : extra[j++];
-    if (out.length === 0 || (p as number) > (out[out.length - 1] as number)) out.push(p as number);
+      j >= extra.length || (i <= to && (br[i] as number) <= (extra[j] as number)) ? br[i++] : extra[j++];
+    if (merged.length === 0 || (p as number) > (merged[merged.length - 1] as number)) merged.push(p as number);
   }
-  return out;
-}
-
-/** The θ rule on [0, π/2] graded on the lobe width w, split at an R·E kink (NaN: none), sharing `base`'s panels. */
-function thetaRule(w: number, kink: number, base?: ThetaRule): ThetaRule {
-  // Nodes and weights as nodes() lays them out on breaks(0, π/2, π/2, w, [0, kink]); only the panels
-  // about the kink differ from the rule without one (base, on breaks(0, π/2, π/2, w, [0])), so the
-  // others (and their sines) are copied.
-  if (Number.isNaN(kink)) return base ?? thetaRuleOn(breaks(0, Math.PI / 2, Math.PI / 2, w, [0]));
-  const br = base ? withKink(base.br, kink, w) : breaks(0, Math.PI / 2, Math.PI / 2, w, [0, kink]);
-  return thetaRuleOn(br, base);
+  return { from, to, local: thetaRuleOn(merged) };
 }
 
 /** RmsNodes being filled: arrays of a capacity the caller bounds, `count` of their entries used. */
@@ -165,6 +160,38 @@ class NodeBuffer {
   }
 }
 
+/** One meridian φ of rmsNodes: cos φ, sin φ, its weight, N·H / sin θ and its log, and the constants. */
+interface Row {
+  cp: number;
+  sp: number;
+  wp: number;
+  c: number;
+  logC: number;
+  lx: number;
+  lz: number;
+  r: number;
+  reCut: number;
+  dropBelow: number;
+}
+
+/** Appends the nodes j0 … j1 − 1 of the θ rule on the meridian `row` to out. */
+function pushRow(out: NodeBuffer, row: Row, rule: ThetaRule, j0: number, j1: number): void {
+  const { cp, sp, wp, c, logC, lx, lz, r, reCut, dropBelow } = row;
+  for (let j = j0; j < j1; j++) {
+    const st = rule.st[j] as number;
+    const nx = -st * cp,
+      nz = st * sp;
+    // R·E = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1. (R·E)^r below 1e-30 is taken as 0, as
+    // nhTerm takes (N·H)^n.
+    const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
+      nh = st * c;
+    const a = re > reCut ? 255 * clampedPow(re, r) : 0;
+    if (a === 0 && nh <= dropBelow) continue;
+    const logNh = nh > 0 ? Math.min(0, (rule.logSt[j] as number) + logC) : -Infinity;
+    out.push(wp * (rule.w[j] as number) * st, a, logNh);
+  }
+}
+
 /** The nodes of ∫ Y² dΩ at [L,E] = leDeg for R.E exponent r, graded on the N.H exponents up to nMax. */
 export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsNodes {
   // r is checked by the caller. The nodes are shared over f by bestFactor, which passes the least N.H
@@ -185,31 +212,27 @@ export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsN
   nodes(breaks(0, Math.PI, phiH, w, phiKinks), px, pw);
   // θ ∈ [0, π/2] only: Y is even in N_y = cos θ (weights doubled); the pole θ = 0 is N·H = 0. The rows
   // without an R·E kink share one θ rule; a kink adds at most 7 breakpoints, so 7 panels.
-  const shared = thetaRule(w, NaN),
+  const shared = thetaRuleOn(breaks(0, Math.PI / 2, Math.PI / 2, w, [0])),
     out = new NodeBuffer(px.length * (shared.st.length + 7 * ORDER));
+  const row: Row = { cp: 0, sp: 0, wp: 0, c: 0, logC: 0, lx, lz, r, reCut, dropBelow };
   for (let i = 0; i < px.length; i++) {
-    const cp = Math.cos(px[i] as number),
-      sp = Math.sin(px[i] as number),
-      wp = 2 * (pw[i] as number);
-    const kink = reKinkTheta(lx, lz, cp, sp);
-    const rule = Number.isNaN(kink) ? shared : thetaRule(w, kink, shared);
+    row.cp = Math.cos(px[i] as number);
+    row.sp = Math.sin(px[i] as number);
+    row.wp = 2 * (pw[i] as number);
     // N·H = sin θ·cos(φ − φ_H) with H = [−sin(a/2), 0, cos(a/2)]: its log is log sin θ (the rule's) plus
     // the meridian's log cos(φ − φ_H), both clamped to 1 (log 0) as N·H is.
-    const c = -cp * hx + sp * hz,
-      logC = c > 0 ? Math.log(c) : -Infinity;
-    for (let j = 0; j < rule.st.length; j++) {
-      const st = rule.st[j] as number;
-      const nx = -st * cp,
-        nz = st * sp;
-      // R·E = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1. (R·E)^r below 1e-30 is taken as 0, as
-      // nhTerm takes (N·H)^n.
-      const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
-        nh = st * c;
-      const a = re > reCut ? 255 * clampedPow(re, r) : 0;
-      if (a === 0 && nh <= dropBelow) continue;
-      const logNh = nh > 0 ? Math.min(0, (rule.logSt[j] as number) + logC) : -Infinity;
-      out.push(wp * (rule.w[j] as number) * st, a, logNh);
+    row.c = -row.cp * hx + row.sp * hz;
+    row.logC = row.c > 0 ? Math.log(row.c) : -Infinity;
+    const kink = reKinkTheta(lx, lz, row.cp, row.sp);
+    if (Number.isNaN(kink)) {
+      pushRow(out, row, shared, 0, shared.st.length);
+      continue;
     }
+    // A kinked row: the shared panels before the kink's, the kink's own, the shared ones after.
+    const { from, to, local } = kinkedRule(shared, kink, w);
+    pushRow(out, row, shared, 0, from * ORDER);
+    pushRow(out, row, local, 0, local.st.length);
+    pushRow(out, row, shared, to * ORDER, shared.st.length);
   }
   return out.done();
 }

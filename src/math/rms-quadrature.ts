@@ -126,7 +126,8 @@ function kinkedRule(shared: ThetaRule, k: number, s: number): KinkedRule {
   for (let i = from, j = 0; i <= to || j < extra.length;) {
     const p =
       j >= extra.length || (i <= to && (br[i] as number) <= (extra[j] as number)) ? br[i++] : extra[j++];
-    if (merged.length === 0 || (p as number) > (merged[merged.length - 1] as number)) merged.push(p as number);
+    if (merged.length === 0 || (p as number) > (merged[merged.length - 1] as number))
+      merged.push(p as number);
   }
   return { from, to, local: thetaRuleOn(merged) };
 }

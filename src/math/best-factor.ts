@@ -51,18 +51,20 @@ function maxAbs(leDeg: number, r: number, f: number): number {
 
 /**
  * The crossing of u and v: the least f in [lo, hi] where u ≥ v (maxPixelError's extreme is positive), to
- * 1e-12·hi. u − v rises with f, so regula falsi (closeBracket) closes in on its zero in a few steps.
+ * 1e-12·hi, and |maxPixelError| there (max(u, v), from the search's own evaluation). u − v rises with f, so
+ * regula falsi (closeBracket) closes in on its zero in a few steps.
  */
-function crossing(leDeg: number, r: number, lo: number, hi: number): number {
+function crossing(leDeg: number, r: number, lo: number, hi: number): { f: number; error: number } {
+  const seen = new Map<number, number>();
   const d = (f: number) => {
     const { u, v } = meridianAndPlane(leDeg, r, f * r);
+    seen.set(f, Math.max(u, v));
     return u - v;
   };
   const dLo = d(lo),
     dHi = d(hi);
-  if (dLo >= 0) return lo;
-  if (dHi < 0) return hi;
-  return closeBracket(d, lo, hi, dLo, dHi, 1e-12 * hi)[1];
+  const f = dLo >= 0 ? lo : dHi < 0 ? hi : closeBracket(d, lo, hi, dLo, dHi, 1e-12 * hi)[1];
+  return { f, error: seen.get(f) as number };
 }
 
 /**
@@ -91,11 +93,11 @@ function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: num
 /** The 'max' metric: the crossing of u and v, and the plateau of minimisers that may follow it. */
 function bestForMax(leDeg: number, r: number): BestFactor {
   const [lo, hi] = factorRange(leDeg);
-  const fc = crossing(leDeg, r, lo, hi);
+  const { f: fc, error: atFc } = crossing(leDeg, r, lo, hi);
   // Just below the crossing v dominates, just above u: take the better side.
-  const below = Math.max(lo, fc * (1 - 1e-12));
-  const fBest = maxAbs(leDeg, r, below) < maxAbs(leDeg, r, fc) ? below : fc;
-  const error = maxAbs(leDeg, r, fBest);
+  const below = Math.max(lo, fc * (1 - 1e-12)),
+    atBelow = maxAbs(leDeg, r, below);
+  const [fBest, error] = atBelow < atFc ? [below, atBelow] : [fc, atFc];
   return { f: fBest, error, fLow: fBest, fHigh: plateauEnd(leDeg, r, fBest, hi, error) };
 }
 

@@ -163,28 +163,27 @@ describe('without WebGL', () => {
     const le = page.locator('#controls input[type="number"]').first();
     await le.fill('45');
     await page.waitForFunction(() => location.search.includes('le=45'));
-    // The R.E sphere's square on the canvas: its outline rings it (a 2-D canvas' pixels are CSS px here).
-    const box = await page.evaluate(() => {
-      const c = document.querySelector('[data-figure="lab"] canvas')!.getBoundingClientRect();
-      const o = document.querySelector('[data-figure="lab"] .lab-outline')!.getBoundingClientRect();
-      return { x: Math.round(o.x - c.x), y: Math.round(o.y - c.y), size: Math.round(o.width) };
-    });
-    const cell = box.size;
-    const re = new Uint8Array(4 * cell * cell);
-    const want = { model: 're', le: 45, r: 10, f: 4, nl: false, size: cell } as const;
+    // The R.E sphere's square on the canvas: its outline rings it (a 2-D canvas' pixels are CSS px here),
+    // read with the canvas at each poll, so that a layout the narrower window has not yet settled is
+    // followed; the CPU redraw may trail the URL on a loaded machine, hence the long timeout.
+    const reSphere = () =>
+      page.evaluate(() => {
+        const canvas = document.querySelector<HTMLCanvasElement>('[data-figure="lab"] canvas')!;
+        const c = canvas.getBoundingClientRect();
+        const o = document.querySelector('[data-figure="lab"] .lab-outline')!.getBoundingClientRect();
+        const [x, y, size] = [Math.round(o.x - c.x), Math.round(o.y - c.y), Math.round(o.width)];
+        const px = canvas.getContext('2d')!.getImageData(x, y, size, size);
+        return { size, data: Array.from(px.data) };
+      });
     await expect
-      .poll(async () => {
-        const now = await read2d(page, '[data-figure="lab"] canvas');
-        for (let j = 0; j < cell; j++)
-          re.set(
-            now.data.subarray(
-              4 * ((box.y + j) * now.width + box.x),
-              4 * ((box.y + j) * now.width + box.x + cell),
-            ),
-            4 * j * cell,
-          );
-        return compare(want, { width: cell, height: cell, data: re }, 0.5 + 1e-9).share;
-      })
+      .poll(
+        async () => {
+          const { size, data } = await reSphere();
+          const want = { model: 're', le: 45, r: 10, f: 4, nl: false, size } as const;
+          return compare(want, { width: size, height: size, data: Uint8Array.from(data) }, 0.5 + 1e-9).share;
+        },
+        { timeout: 30_000 },
+      )
       .toBe(1);
   });
 });

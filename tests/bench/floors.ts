@@ -12,7 +12,8 @@
  * Figure 5 on screen, and its longest frame.
  * Run: npx tsx tests/bench/floors.ts (also part of npm run bench); `npx tsx tests/bench/floors.ts lab` (or
  * `surface`) times only the lab (or Figure 5), its floor and its split, and `first` only the article's
- * first figure in view against it alone in the embed page.
+ * first figure in view against it alone in the embed page; `parts` prices each part of Figure 5's trace and
+ * layout (figure5-plotly.ts `?drop=`).
  */
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -45,7 +46,7 @@ const RECORD_READY = `(() => {
 })();`;
 
 /** Builds the floor pages into a temp folder and serves them; returns the base URL and a closer. */
-async function serveFloors(): Promise<{ url: string; close(): Promise<void> }> {
+export async function serveFloors(): Promise<{ url: string; close(): Promise<void> }> {
   const outDir = mkdtempSync(join(tmpdir(), 'renh-floors-'));
   const config = {
     root: FLOORS,
@@ -134,7 +135,7 @@ function labCanvas(): string {
 }
 
 /** The CSS size of Figure 5's graph. */
-function surfaceSize(): [number, number] {
+export function surfaceSize(): [number, number] {
   const g = document.querySelector<HTMLElement>('.figure5 .plot-graph');
   return [g?.clientWidth ?? 0, g?.clientHeight ?? 0];
 }
@@ -179,6 +180,24 @@ async function surfacePages(site: string, floors: string, context: BrowserContex
     figure5Plotly: () => onScreen(context, `${floors}figure5-plotly.html?w=${w}&h=${h}`, 'page'),
   };
 }
+
+/** Figure 5's own trace and layout in an empty page without each of its parts in turn, beside the bare trace. */
+async function surfaceParts(site: string, floors: string, context: BrowserContext) {
+  const [w, h] = (await onScreen(context, `${site}embed.html?fig=surface`, 'page', surfaceSize)).probed ?? [
+    0, 0,
+  ];
+  const at = (drop: string) => () =>
+    onScreen(context, `${floors}figure5-plotly.html?w=${w}&h=${h}&drop=${drop}`, 'page');
+  return {
+    plotly: () => onScreen(context, `${floors}plotly.html?w=${w}&h=${h}`, 'page'),
+    all: at(''),
+    ...Object.fromEntries(FIGURE5_PARTS.map((p) => [p, at(p)])),
+    none: at(FIGURE5_PARTS.join(',')),
+  };
+}
+
+/** The parts of Figure 5's trace and layout that figure5-plotly.ts can leave out. */
+const FIGURE5_PARTS = ['contours', 'hover', 'colorbar', 'marks'] as const;
 
 /** The article and its first figure in view alone in the embed page (that figure's name read from the article). */
 async function firstPages(site: string, context: BrowserContext) {
@@ -320,7 +339,7 @@ function verdicts(checks: [boolean, string][]): boolean {
  * Times only the lab (`lab`) or Figure 5 (`surface`) against its floor and prints its split, or the
  * article's first figure against it alone (`first`); returns whether it held its budget.
  */
-export async function benchOneFloor(which: 'lab' | 'surface' | 'first'): Promise<boolean> {
+export async function benchOneFloor(which: 'lab' | 'surface' | 'first' | 'parts'): Promise<boolean> {
   if (which === 'first')
     return withSite(async (site, browser) => {
       const { first, pages } = await firstPages(site, browser.context);
@@ -332,7 +351,19 @@ export async function benchOneFloor(which: 'lab' | 'surface' | 'first'): Promise
   try {
     return await withSite(async (site, browser) => {
       let pass: boolean;
-      if (which === 'lab') {
+      if (which === 'parts') {
+        const m: Record<string, number> = await medians(
+          await surfaceParts(site, floors.url, browser.context),
+        );
+        const bare = m.plotly ?? NaN;
+        const x = (k: string) => `${ms(m[k] ?? NaN)} (${((m[k] ?? NaN) / bare).toFixed(2)}× bare)`;
+        console.log(
+          `Figure 5's own trace and layout in an empty page: ${x('all')}; Plotly's bare trace ${ms(bare)}`,
+        );
+        for (const p of FIGURE5_PARTS) console.log(`  without ${p}: ${x(p)}`);
+        console.log(`  without all of them: ${x('none')}`);
+        pass = true;
+      } else if (which === 'lab') {
         const m = await medians(await labPages(site, floors.url, browser.context));
         pass = verdicts([labCheck(m)]);
         console.log(labSplit(m));
@@ -380,7 +411,7 @@ export async function benchFloors(): Promise<boolean> {
 
 if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {
   const only = process.argv[2];
-  if (only !== undefined && only !== 'lab' && only !== 'surface' && only !== 'first')
-    throw new Error(`floors.ts: unknown argument ${only} (lab, surface, first, or none for all)`);
+  if (only !== undefined && only !== 'lab' && only !== 'surface' && only !== 'first' && only !== 'parts')
+    throw new Error(`floors.ts: unknown argument ${only} (lab, surface, first, parts, or none for all)`);
   process.exitCode = (await (only === undefined ? benchFloors() : benchOneFloor(only))) ? 0 : 1;
 }

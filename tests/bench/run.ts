@@ -154,11 +154,11 @@ console.log('\nthe npm package (npm pack, installed into a fresh project):');
 verdict(await benchPackage(), 'the package within its size goals');
 
 // 6. In headless Chromium (skipped with --node-only): Figure 2's frame time beside MeshPhongMaterial,
-//    a control change to Figure 5 redrawn, the article's load, and a docs page of <renh-figure> elements.
+//    a control change to Figure 5 redrawn beside Plotly's bare surface redrawn, the article's load, and a docs page of <renh-figure> elements.
 if (!process.argv.includes('--node-only')) {
   const browserBenches = [
     ['Figure 2 grid, ours vs MeshPhongMaterial', benchGrid],
-    ['control change to Figure 5 redrawn', benchSurfaceLatency],
+    ['control change to Figure 5 redrawn, vs Plotly redrawing its bare surface', benchSurfaceLatency],
     ['article load', benchSite],
     ['every figure as <renh-figure> on a docs page', benchEmbeds],
     ['the floors: ours vs bare three.js and bare Plotly, and dragging r', benchFloors],

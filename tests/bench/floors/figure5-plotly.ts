@@ -4,7 +4,8 @@
  * mark) with the same samples, from the same plotly.js modules, in a graph of the size `?w=&h=` (CSS px)
  * Figure 5's graph has, in an empty page: what the figure's content costs over Plotly's bare trace, and what
  * the rest of the site's page costs over it. The root gets data-ready and a `ready` event once Plotly.react
- * resolves.
+ * resolves. `?drop=` (comma-separated: contours, hover, colorbar, marks) leaves those parts out, so that
+ * `floors.ts parts` can price each.
  */
 import Plotly from 'plotly.js/lib/core';
 import surface from 'plotly.js/lib/surface';
@@ -38,11 +39,16 @@ const data = {
 const gd = document.getElementById('gd') as HTMLElement;
 // The site's WebGL pixel ratio, so both draw as many pixels.
 const plotGlPixelRatio = glPixelRatio();
-const layout = {
-  ...surfaceLayout(data, plotColors(gd)),
-  width,
-  height,
-};
-void Plotly.react(gd, surfaceTraces(data), layout, { plotGlPixelRatio, displaylogo: false }).then(
+const drop = new Set((q.get('drop') ?? '').split(','));
+const layout = surfaceLayout(data, plotColors(gd));
+if (drop.has('marks')) layout.scene = { ...(layout.scene as object), annotations: [] };
+const traces = surfaceTraces(data).map((t) => {
+  const u = { ...t };
+  if (drop.has('contours')) delete u.contours;
+  if (drop.has('hover')) [u.customdata, u.hovertemplate] = [undefined, undefined];
+  if (drop.has('colorbar')) u.showscale = false;
+  return u;
+});
+void Plotly.react(gd, traces, { ...layout, width, height }, { plotGlPixelRatio, displaylogo: false }).then(
   signalReady,
 );

@@ -290,13 +290,21 @@ function squareBound(s: Scene, g: ScanGrid, i: number, j: number, size: number):
 /** |Y| below this is taken as 0: a square whose bound is smaller is not sampled. */
 const NEGLIGIBLE = 1e-12;
 
+/**
+ * A square is sampled only if its bound reaches KEEP times the largest |Y| known: the grid samples each
+ * peak within a few per cent of its value (sampleBestFirst), so a square bounded lower holds no sample that
+ * could start the winning refinement. (It was ½; 0.8 leaves the same margin many times over and skips the
+ * broad plateaus of |Y| near [L,E] = 180°, where the bound is loosest.)
+ */
+const KEEP = 0.8;
+
 /** Samples per side of the smallest square bounded before it is sampled. */
 const LEAF = 2;
 
 /**
  * Samples Y on the grid by branch and bound: squares (from one covering the grid, a power of two samples a
  * side) are taken in falling order of finiteBound and split into quarters down to LEAF × LEAF samples, which
- * are sampled; it stops once the largest bound left is below half the largest |Y| known (`seed`, a |Y|
+ * are sampled; it stops once the largest bound left is below KEEP times the largest |Y| known (`seed`, a |Y|
  * attained, or a sample's) or NEGLIGIBLE, or a sample reaches 255, the largest |Y| there is. Samples not
  * taken are left at 0 (gridAt). A grid a quarter of the lobe's width apart samples each peak within a few
  * per cent of its value, so no skipped sample could start the winning refinement.
@@ -309,7 +317,7 @@ function sampleBestFirst(s: Scene, g: ScanGrid, seed: number): void {
   heap.push(squareBound(s, g, 0, 0, size), 0, 0, size);
   let largest = seed;
   while (heap.size > 0 && largest < 255) {
-    const least = Math.max(NEGLIGIBLE, largest / 2);
+    const least = Math.max(NEGLIGIBLE, KEEP * largest);
     if (heap.topKey() < least) break;
     heap.pop(top);
     const i = top[0] as number,

@@ -53,7 +53,6 @@ function onceMs(fn: () => unknown): number {
   return performance.now() - t0;
 }
 
-const LES = [0, 90, 150, 179, 180];
 const cross = <T, U>(xs: readonly T[], ys: readonly U[]): [T, U][] =>
   xs.flatMap((x) => ys.map((y) => [x, y] as [T, U]));
 
@@ -63,18 +62,32 @@ const SCENES: Pick<FiniteOptions, 'eyeDist' | 'lightDist'>[] = [
   { eyeDist: 20 },
   { lightDist: 1.5 },
   { eyeDist: 1.5, lightDist: 1.5 },
+  { lightDist: 50 },
 ];
-const finiteSettings: FiniteOptions[] = cross([0, 90, 170], cross([10, 1000], [0, 4, 16])).flatMap(
+/**
+ * The finite-distance figures read [L,E], r and f, so the settings span them, closer near [L,E] = 180°,
+ * where the light nears the silhouette, |Y| spreads into broad plateaus and the bound prunes least.
+ */
+const LES_FINITE = [0, 90, 150, 170, 178, 179.9, 180];
+const finiteSettings: FiniteOptions[] = cross(LES_FINITE, cross([1, 10, 100, 1000], [0, 4, 16])).flatMap(
   ([leDeg, [r, f]]) => SCENES.map((sc) => ({ leDeg, r, f, ...sc })),
 );
 finiteSettings.push({ leDeg: 90, r: 1000, f: 16, eyeDist: 1.5, cutoff: true });
 
 const sweepSettings: DistanceSweepOptions[] = cross(
-  [0, 90, 170],
-  cross([4, 16], ['eye', 'light'] as const),
-).map(([leDeg, [f, vary]]) => ({ leDeg, r: 1000, f, vary, dMin: 1.5, dMax: 50, count: 24 }));
+  LES_FINITE,
+  cross([100, 1000], cross([4, 16], ['eye', 'light'] as const)),
+).map(([leDeg, [r, [f, vary]]]) => ({ leDeg, r, f, vary, dMin: 1.5, dMax: 50, count: 24 }));
 
-const factorSettings = cross(LES, [0.5, 1, 10, 1000]);
+/**
+ * bestFactor reads the article's [L,E] and r, so its settings span both controls: [L,E] every 20° and
+ * closer near 180°, where the optima move fastest, and r from 0.1 to 1000 about three to a decade (its
+ * slowest settings lie between the decades: (130°, 5) and (150°, 200) for 'rms', (130°, 0.5) for 'max').
+ */
+const factorSettings = cross(
+  [0, 20, 40, 60, 80, 100, 120, 130, 140, 150, 160, 165, 170, 175, 179, 180],
+  [0.1, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000],
+);
 
 const CASES: Case<never>[] = [
   {

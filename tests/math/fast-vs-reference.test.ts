@@ -45,7 +45,7 @@ function expectSameExtreme(o: FiniteOptions): void {
 describe('maxPixelErrorFinite against the full-grid search it replaced', () => {
   it('finds the same extreme (1e-7 relative; the same normal where it is unique) over [L,E], r, f, eye and light', () => {
     let k = 0;
-    for (const leDeg of [0, 60, 120, 170, 180])
+    for (const leDeg of [0, 60, 120, 170, 179.9, 180])
       for (const r of [1, 10, 60])
         for (const f of [0, 0.5, 4, 16])
           for (const sc of SCENES) expectSameExtreme({ leDeg, r, f, ...sc, cutoff: k++ % 2 === 1 });

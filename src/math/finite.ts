@@ -291,12 +291,13 @@ function squareBound(s: Scene, g: ScanGrid, i: number, j: number, size: number):
 const NEGLIGIBLE = 1e-12;
 
 /**
- * A square is sampled only if its bound reaches KEEP times the largest |Y| known: the grid samples each
- * peak within a few per cent of its value (sampleBestFirst), so a square bounded lower holds no sample that
- * could start the winning refinement. (It was ½; 0.8 leaves the same margin many times over and skips the
- * broad plateaus of |Y| near [L,E] = 180°, where the bound is loosest.)
+ * A square is sampled only if its bound reaches KEEP times the largest |Y| sampled: one bounded lower holds
+ * no normal whose |Y| beats a sample already taken, so it cannot hold the extreme; the margin below 1 keeps
+ * the samples about each contending peak that its local-maximum test and refinement start from. (It was
+ * ½; 0.9 gives the same extremes, to rounding, and skips most of the broad ridges of |Y| near
+ * [L,E] = 180°, where the bound is loosest.)
  */
-const KEEP = 0.8;
+const KEEP = 0.9;
 
 /** Samples per side of the smallest square bounded before it is sampled. */
 const LEAF = 2;

@@ -6,6 +6,10 @@ const browserProject = {
   globalSetup: ['tests/support/global-setup.ts'],
   testTimeout: 120_000,
   hookTimeout: 120_000,
+  // A poll waits for a redraw, a worker's result or the URL to follow a change: on two shared cores with
+  // two browser files running, that can take seconds (Vitest's default gives up after one). The polls
+  // assert the value reached, not how soon: speed is the benchmarks' to measure.
+  expect: { poll: { timeout: 15_000 } },
 };
 
 export default defineConfig({

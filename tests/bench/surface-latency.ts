@@ -131,6 +131,7 @@ async function measure() {
     await floors.close();
   }
 }
+
 /** Runs the benchmark and prints its numbers; true when the median ratio is within budget. */
 export async function benchSurfaceLatency(): Promise<boolean> {
   const { ours, bare, parts, size } = await measure();

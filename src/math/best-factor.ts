@@ -1,13 +1,13 @@
 /**
  * The f of eq. 4 that makes (N·H)^{fr} closest to (R·E)^r over all normals, for the largest |Y| ('max',
- * Table 3's measure: the crossing of the meridian and coplanar extremes, found by regula falsi) or the
+ * Table 3's measure: the crossing of the meridian and coplanar extremes, found by Brent's method) or the
  * solid-angle RMS of Y ('rms'); the r → ∞ limit f = 4cos([L,E]/2); Table 3's 90° column in closed form.
  * Derivations in src/math/NOTES.md ("The best factor").
  */
 import { cosDeg } from './angles.ts';
 import { yCoplanar } from './pixel-error.ts';
 import { maxPixelError, meridianAndPlane, meridianMax, nuFromS, type MaxError } from './maxima.ts';
-import { argmaxAngle, closeBracket, minimiseBySlope } from './minimise.ts';
+import { argmaxAngle, brentBracket, minimiseBySlope } from './minimise.ts';
 import { rmsNodes, rmsOnNodes, rmsSlopes } from './rms-quadrature.ts';
 import { blinnExponentOf, exponent, inRange, sampledExponents } from './validate.ts';
 
@@ -52,7 +52,7 @@ function maxAbs(leDeg: number, r: number, f: number): number {
 /**
  * The crossing of u and v: the least f in [lo, hi] where u ≥ v (maxPixelError's extreme is positive), to
  * 1e-12·hi, and |maxPixelError| there (max(u, v), from the search's own evaluation). u − v rises with f, so
- * regula falsi (closeBracket) closes in on its zero in a few steps.
+ * Brent's method (brentBracket) closes in on its zero in a few steps.
  */
 function crossing(leDeg: number, r: number, lo: number, hi: number): { f: number; error: number } {
   const seen = new Map<number, number>();
@@ -63,13 +63,13 @@ function crossing(leDeg: number, r: number, lo: number, hi: number): { f: number
   };
   const dLo = d(lo),
     dHi = d(hi);
-  const f = dLo >= 0 ? lo : dHi < 0 ? hi : closeBracket(d, lo, hi, dLo, dHi, 1e-12 * hi)[1];
+  const f = dLo >= 0 ? lo : dHi < 0 ? hi : brentBracket(d, lo, hi, dLo, dHi, 1e-12 * hi)[1];
   return { f, error: seen.get(f) as number };
 }
 
 /**
  * The largest f in [lo, hi] whose |maxPixelError| is within 1e-7 (relative) of `level`: steps from lo
- * growing fourfold until one leaves that level, then regula falsi (closeBracket) on |maxPixelError| − that
+ * growing fourfold until one leaves that level, then Brent's method (brentBracket) on |maxPixelError| − that
  * level, which is continuous and rises past the plateau, to 1e-12·hi; the tolerance absorbs maxPixelError's
  * own rounding on the plateau (about 1e-9 relative).
  */
@@ -84,7 +84,7 @@ function plateauEnd(leDeg: number, r: number, lo: number, hi: number, level: num
   for (let step = 1e-9 * hi; a < hi; step *= 4) {
     const b = Math.min(hi, a + step),
       eb = excess(b);
-    if (eb > 0) return ea < 0 ? closeBracket(excess, a, b, ea, eb, 1e-12 * hi)[0] : a;
+    if (eb > 0) return ea < 0 ? brentBracket(excess, a, b, ea, eb, 1e-12 * hi)[0] : a;
     [a, ea] = [b, eb];
   }
   return hi;

@@ -197,6 +197,70 @@ export function closeBracket(
   return [a, b];
 }
 
+/**
+ * A bracket [a, b] of g's sign change (g(a) < 0 ≤ g(b), g(lo) < 0 ≤ g(hi)) narrowed to b − a ≤ tol by
+ * Brent's method (Brent 1973, ch. 4; netlib's zeroin): inverse quadratic or secant steps where they shrink
+ * the bracket fast enough, bisection where not, so at worst about as many evaluations as bisection.
+ */
+export function brentBracket(
+  g: (x: number) => number,
+  lo: number,
+  hi: number,
+  gLo: number,
+  gHi: number,
+  tol: number,
+): [number, number] {
+  // b is the best estimate, c the other end of the bracket (g(b) and g(c) on either side of 0, taking 0
+  // as positive), a the previous b.
+  const pos = (v: number) => v >= 0;
+  let a = lo,
+    fa = gLo,
+    b = hi,
+    fb = gHi,
+    c = lo,
+    fc = gLo,
+    d = hi - lo,
+    e = d;
+  for (let it = 0; it < 200; it++) {
+    if (pos(fb) === pos(fc)) {
+      [c, fc] = [a, fa];
+      d = e = b - a;
+    }
+    if (Math.abs(fc) < Math.abs(fb)) {
+      [a, fa] = [b, fb];
+      [b, fb] = [c, fc];
+      [c, fc] = [a, fa];
+    }
+    const half = tol / 2,
+      m = (c - b) / 2;
+    if (Math.abs(m) <= half) break;
+    if (Math.abs(e) >= half && Math.abs(fa) > Math.abs(fb)) {
+      // Inverse quadratic interpolation through a, b, c, or the secant through a and b.
+      const s = fb / fa;
+      let p: number, q: number;
+      if (a === c) {
+        p = 2 * m * s;
+        q = 1 - s;
+      } else {
+        const qa = fa / fc,
+          rb = fb / fc;
+        p = s * (2 * m * qa * (qa - rb) - (b - a) * (rb - 1));
+        q = (qa - 1) * (rb - 1) * (s - 1);
+      }
+      if (p > 0) q = -q;
+      else p = -p;
+      if (2 * p < Math.min(3 * m * q - Math.abs(half * q), Math.abs(e * q))) {
+        e = d;
+        d = p / q;
+      } else d = e = m;
+    } else d = e = m;
+    [a, fa] = [b, fb];
+    b += Math.abs(d) > half ? d : m > 0 ? half : -half;
+    fb = g(b);
+  }
+  return pos(fb) ? [c, b] : [b, c];
+}
+
 /** The first x in [lo, hi] where g changes sign, to |Δx| ≤ tol, or null. */
 export function firstCrossing(
   g: (x: number) => number,

@@ -1,6 +1,10 @@
-/** minimiseBySlope: the minimum of a unimodal function inside its range or at either end, from any guess. */
+/**
+ * minimiseBySlope: the minimum of a unimodal function inside its range or at either end, from any guess;
+ * brentBracket: the zero of an increasing function, bracketed to a tolerance.
+ */
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { minimiseBySlope, type Slopes } from '../../src/math/minimise.ts';
+import { brentBracket, minimiseBySlope, type Slopes } from '../../src/math/minimise.ts';
 
 /** g(x) = cosh(x − m) − 1 (convex, least at m) with its derivatives, counting the calls. */
 function coshAbout(m: number, calls: { n: number }): (x: number) => Slopes {
@@ -55,5 +59,59 @@ describe('minimiseBySlope', () => {
     for (const guess of [-2.5, -1, 2.5]) {
       expect(Math.abs(minimiseBySlope(g, -3, 3, 1e-10, guess).x - 1)).toBeLessThanOrEqual(1e-9);
     }
+  });
+});
+
+describe('brentBracket', () => {
+  /** Checks the bracket [a, b] of the increasing g's zero in [lo, hi]; returns the evaluations it took. */
+  function bracketOf(g: (x: number) => number, lo: number, hi: number, tol: number): number {
+    let calls = 0;
+    const counted = (x: number) => {
+      calls++;
+      expect(x).toBeGreaterThan(lo);
+      expect(x).toBeLessThan(hi);
+      return g(x);
+    };
+    const [a, b] = brentBracket(counted, lo, hi, g(lo), g(hi), tol);
+    expect(lo <= a && a < b && b <= hi, `[${a}, ${b}] in [${lo}, ${hi}]`).toBe(true);
+    expect(b - a).toBeLessThanOrEqual(tol);
+    expect(g(a)).toBeLessThan(0);
+    expect(g(b)).toBeGreaterThanOrEqual(0);
+    return calls;
+  }
+
+  it('brackets the zero of an increasing function to the tolerance, evaluating only inside the range', () => {
+    // Smooth, steep, flat then rising (the plateau's end of bestFactor), and a step.
+    const shapes: ((x: number, t: number) => number)[] = [
+      (x, t) => x - t + 3 * (x - t) ** 3,
+      (x, t) => Math.tanh(200 * (x - t)),
+      (x, t) => (x < t ? -1e-9 : (x - t) ** 2 - 1e-9),
+      (x, t) => (x < t ? -1 : 1),
+      (x, t) => Math.exp(x) - Math.exp(t),
+    ];
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 0, max: shapes.length - 1 }),
+        fc.double({ min: -4, max: 4, noNaN: true }),
+        fc.double({ min: 0.01, max: 5, noNaN: true }),
+        fc.double({ min: 0.01, max: 5, noNaN: true }),
+        fc.constantFrom(1e-3, 1e-9, 1e-12),
+        (k, t, below, above, tol) => {
+          const g = (x: number) => shapes[k]!(x, t);
+          const lo = t - below,
+            hi = t + above;
+          fc.pre(g(lo) < 0 && g(hi) >= 0);
+          // At worst a few times bisection's count (Brent's method falls back on bisection).
+          expect(bracketOf(g, lo, hi, tol)).toBeLessThanOrEqual(
+            3 * Math.ceil(Math.log2((hi - lo) / tol)) + 3,
+          );
+        },
+      ),
+    );
+  });
+
+  it('closes on a smooth zero in far fewer evaluations than bisection', () => {
+    // Bisection would take 43 halvings from a bracket of 10 to 1e-12.
+    expect(bracketOf((x) => Math.sinh(x - 1.234), -3, 7, 1e-12)).toBeLessThanOrEqual(12);
   });
 });

@@ -197,11 +197,7 @@ export function closeBracket(
   return [a, b];
 }
 
-/**
- * A bracket [a, b] of g's sign change (g(a) < 0 ≤ g(b), g(lo) < 0 ≤ g(hi)) narrowed to b − a ≤ tol by
- * Brent's method (Brent 1973, ch. 4; netlib's zeroin): inverse quadratic or secant steps where they shrink
- * the bracket fast enough, bisection where not, so at worst about as many evaluations as bisection.
- */
+/** A bracket [a, b] of g's zero (g(a) < 0 ≤ g(b), as at lo and hi) narrowed to b − a ≤ tol by Brent's method. */
 export function brentBracket(
   g: (x: number) => number,
   lo: number,
@@ -210,8 +206,10 @@ export function brentBracket(
   gHi: number,
   tol: number,
 ): [number, number] {
-  // b is the best estimate, c the other end of the bracket (g(b) and g(c) on either side of 0, taking 0
-  // as positive), a the previous b.
+  // Brent 1973, ch. 4 (netlib's zeroin): inverse quadratic or secant steps where they shrink the bracket
+  // fast enough, bisection where not, so never many more evaluations than bisection. b is the best
+  // estimate, c the other end of the bracket (g(b) and g(c) on either side of 0, taking 0 as positive), a
+  // the previous b.
   const pos = (v: number) => v >= 0;
   let a = lo,
     fa = gLo,

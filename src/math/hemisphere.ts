@@ -82,8 +82,12 @@ export function gradedRule(
   if (!(a < b)) throw new RangeError(`a must be below b, got [${a}, ${b}]`);
   finite('c', c);
   if (!(finite('s', s) > 0)) throw new RangeError(`s must be above 0, got ${s}`);
+  return compositeRule(gradedBreaks(a, b, c, s, extra), order);
+}
+
+/** The composite Gauss–Legendre rule of `order` points a panel on the sorted breakpoints `br`, panel by panel. */
+export function compositeRule(br: readonly number[], order: number): Rule1D {
   const gl = gaussLegendre(order);
-  const br = gradedBreaks(a, b, c, s, extra);
   const panels = br.length - 1;
   const x = new Float64Array(panels * order),
     w = new Float64Array(panels * order);

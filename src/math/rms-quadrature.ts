@@ -8,7 +8,7 @@
  * integers) converge as fast as smooth integrands do.
  */
 import { cosDeg, DEG, sinDeg } from './angles.ts';
-import { gaussLegendre, lobeWidth, negligibleBelow } from './hemisphere.ts';
+import { compositeRule, lobeWidth, negligibleBelow } from './hemisphere.ts';
 import { clampedPow } from './models.ts';
 
 /** Gauss points per panel. */
@@ -36,21 +36,6 @@ function breaks(a: number, b: number, c: number, s: number, kinks: readonly numb
   return inside.filter((p, i) => i === 0 || p > (inside[i - 1] as number));
 }
 
-/** Nodes and weights of the composite rule on the given breakpoints, appended to xs and ws. */
-function nodes(br: readonly number[], xs: number[], ws: number[]): void {
-  const gl = gaussLegendre(ORDER);
-  for (let p = 0; p + 1 < br.length; p++) {
-    const lo = br[p] as number,
-      hi = br[p + 1] as number;
-    const mid = (lo + hi) / 2,
-      half = (hi - lo) / 2;
-    for (let k = 0; k < ORDER; k++) {
-      xs.push(mid + half * (gl.x[k] as number));
-      ws.push(half * (gl.w[k] as number));
-    }
-  }
-}
-
 /**
  * The quadrature's nodes for one [L,E] and r: weight (dΩ and the doubling included), 255·(R·E)^r, and
  * log N·H (−Infinity where N·H ≤ 0), so that (N·H)^n costs one exp.
@@ -75,25 +60,11 @@ interface ThetaRule {
   w: Float64Array;
 }
 
-/** The θ rule on the breakpoints `br`, laid out as nodes() lays them out. */
+/** The θ rule on the breakpoints `br` (compositeRule's), with sin θ and its log at each node. */
 function thetaRuleOn(br: readonly number[]): ThetaRule {
-  const gl = gaussLegendre(ORDER);
-  const panels = br.length - 1;
-  const st = new Float64Array(panels * ORDER),
-    logSt = new Float64Array(panels * ORDER),
-    w = new Float64Array(panels * ORDER);
-  for (let p = 0; p < panels; p++) {
-    const lo = br[p] as number,
-      hi = br[p + 1] as number;
-    const mid = (lo + hi) / 2,
-      half = (hi - lo) / 2;
-    for (let k = 0; k < ORDER; k++) {
-      st[p * ORDER + k] = Math.sin(mid + half * (gl.x[k] as number));
-      logSt[p * ORDER + k] = Math.log(st[p * ORDER + k] as number);
-      w[p * ORDER + k] = half * (gl.w[k] as number);
-    }
-  }
-  return { br: br as number[], st, logSt, w };
+  const { x, w } = compositeRule(br, ORDER);
+  const st = x.map(Math.sin);
+  return { br: br as number[], st, logSt: st.map(Math.log), w };
 }
 
 /**
@@ -208,9 +179,7 @@ export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsN
   const phiKinks = [phiH + Math.PI / 2, (45 - leDeg / 2) * DEG, (135 - leDeg / 2) * DEG, 0, Math.PI];
   const dropBelow = nMin > 0 ? negligibleBelow(nMin) : -Infinity,
     reCut = r > 0 ? negligibleBelow(r) : -Infinity;
-  const px: number[] = [],
-    pw: number[] = [];
-  nodes(breaks(0, Math.PI, phiH, w, phiKinks), px, pw);
+  const { x: px, w: pw } = compositeRule(breaks(0, Math.PI, phiH, w, phiKinks), ORDER);
   // θ ∈ [0, π/2] only: Y is even in N_y = cos θ (weights doubled); the pole θ = 0 is N·H = 0. The rows
   // without an R·E kink share one θ rule; a kink adds at most 7 breakpoints, so 7 panels.
   const shared = thetaRuleOn(breaks(0, Math.PI / 2, Math.PI / 2, w, [0])),

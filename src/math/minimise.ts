@@ -161,42 +161,6 @@ export function bisectWhere(
   return [a, b];
 }
 
-/** A bracket [a, b] of g's sign change (g(a) < 0 ≤ g(b)) narrowed to b − a ≤ tol by the Illinois method. */
-export function closeBracket(
-  g: (x: number) => number,
-  lo: number,
-  hi: number,
-  gLo: number,
-  gHi: number,
-  tol: number,
-): [number, number] {
-  // ga and gb are given. The Illinois variant of regula falsi takes the secant's zero, halving the value
-  // kept at an end that stays, so that both ends close in superlinearly (bisection where the secant falls
-  // outside or doubles run out). Each point is kept tol/2 inside the bracket: once one end is within tol/2
-  // of the zero, the next point lands past it and the bracket closes, instead of the far end creeping in.
-  let a = lo,
-    b = hi,
-    ga = gLo,
-    gb = gHi;
-  for (let it = 0, side = 0; it < 200 && b - a > tol; it++) {
-    let x = b - (gb * (b - a)) / (gb - ga);
-    if (!(x > a && x < b)) x = (a + b) / 2;
-    x = Math.min(b - tol / 2, Math.max(a + tol / 2, x));
-    if (x <= a || x >= b) break;
-    const gx = g(x);
-    if (gx >= 0) {
-      [b, gb] = [x, gx];
-      if (side === 1) ga /= 2;
-      side = 1;
-    } else {
-      [a, ga] = [x, gx];
-      if (side === -1) gb /= 2;
-      side = -1;
-    }
-  }
-  return [a, b];
-}
-
 /** A bracket [a, b] of g's zero (g(a) < 0 ≤ g(b), as at lo and hi) narrowed to b − a ≤ tol by Brent's method. */
 export function brentBracket(
   g: (x: number) => number,
@@ -268,7 +232,7 @@ export function firstCrossing(
   tol: number,
 ): number | null {
   // A scan of `scan` + 1 even points finds the first sign change (so g need not be monotone), then
-  // closeBracket narrows it. Null when the scan sees none.
+  // brentBracket narrows it. Null when the scan sees none.
   const gLo = g(lo),
     below = gLo < 0;
   let prev = lo,
@@ -279,7 +243,7 @@ export function firstCrossing(
     if (gx < 0 !== below) {
       // Oriented so that the bracket's left end is the negative one.
       const sign = below ? 1 : -1;
-      const [a, b] = closeBracket((t) => sign * g(t), prev, x, sign * gPrev, sign * gx, tol);
+      const [a, b] = brentBracket((t) => sign * g(t), prev, x, sign * gPrev, sign * gx, tol);
       return (a + b) / 2;
     }
     prev = x;

@@ -2,7 +2,7 @@
  * Where an error crosses a level, for the claims of the paper's text: the exponent below which the
  * coplanar error (eq. 6) exceeds a number of pixel levels, and the [L,E] at which the standard deviation
  * of Figure 5's surface (the paper's last section) reaches one. Both by a scan for the first crossing,
- * then regula falsi (firstCrossing): neither error need be monotone.
+ * then Brent's method (firstCrossing): neither error need be monotone.
  */
 import { errorSurfaceStats, errorSurfaceStdEstimate, powerTable } from './surface-stats.ts';
 import { maxPixelError } from './maxima.ts';

@@ -36,9 +36,18 @@ export function errorSurfaceStats(options: SurfaceOptions): SurfaceStats {
     min = Math.min(min, row[2] as number);
     max = Math.max(max, row[3] as number);
   }
-  const count = nPhi * nTheta,
-    shifted = sum / count;
-  return { mean: c + shifted, std: Math.sqrt(Math.max(0, squares / count - shifted * shifted)), min, max };
+  return { ...shiftedMoments(c, sum, squares, nPhi * nTheta), min, max };
+}
+
+/** The mean and standard deviation of `count` samples y from Σ(y − c) and Σ(y − c)²: c + Σ/N and √(Σ²/N − (Σ/N)²). */
+function shiftedMoments(
+  c: number,
+  sum: number,
+  squares: number,
+  count: number,
+): { mean: number; std: number } {
+  const shifted = sum / count;
+  return { mean: c + shifted, std: Math.sqrt(Math.max(0, squares / count - shifted * shifted)) };
 }
 
 /** The sample at φ = θ = 0° of a surface's scene, float32-rounded: the shift of the sums of squares. */
@@ -169,10 +178,8 @@ export function errorSurfaceStdEstimate(options: SurfaceOptions, table: PowerTab
     squares += weight * (row[1] as number);
     moves += weight * (row[2] as number);
   }
-  const count = nPhi * nTheta,
-    shifted = sum / count;
-  const std = Math.sqrt(Math.max(0, squares / count - shifted * shifted));
-  return { std, bound: Math.sqrt(moves / count) + STD_ROUNDING };
+  const count = nPhi * nTheta;
+  return { std: shiftedMoments(c, sum, squares, count).std, bound: Math.sqrt(moves / count) + STD_ROUNDING };
 }
 
 /**

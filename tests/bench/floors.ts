@@ -168,36 +168,40 @@ async function labPages(site: string, floors: string, context: BrowserContext) {
   };
 }
 
-/** Figure 5 alone, its floor and its split, at the size of Figure 5's graph (read from it). */
-async function surfacePages(site: string, floors: string, context: BrowserContext) {
+/** Figure 5's graph size in the embed page, as the floor pages' query (`w=…&h=…`). */
+async function figure5Frame(site: string, context: BrowserContext): Promise<string> {
   const [w, h] = (await onScreen(context, `${site}embed.html?fig=surface`, 'page', surfaceSize)).probed ?? [
     0, 0,
   ];
   console.log(`  Figure 5's graph: ${w}×${h} px`);
-  return {
-    surface: () => onScreen(context, `${site}embed.html?fig=surface`, 'page'),
-    plotly: () => onScreen(context, `${floors}plotly.html?w=${w}&h=${h}`, 'page'),
-    figure5Plotly: () => onScreen(context, `${floors}figure5-plotly.html?w=${w}&h=${h}`, 'page'),
-  };
+  return `w=${w}&h=${h}`;
 }
 
-/** Figure 5's own trace and layout in an empty page without each of its parts in turn, beside the bare trace. */
-async function surfaceParts(site: string, floors: string, context: BrowserContext) {
-  const [w, h] = (await onScreen(context, `${site}embed.html?fig=surface`, 'page', surfaceSize)).probed ?? [
-    0, 0,
-  ];
-  const at = (drop: string) => () =>
-    onScreen(context, `${floors}figure5-plotly.html?w=${w}&h=${h}&drop=${drop}`, 'page');
+/** Figure 5 alone, its floor and its split, at the size of Figure 5's graph (read from it). */
+async function surfacePages(site: string, floors: string, context: BrowserContext) {
+  const frame = await figure5Frame(site, context);
   return {
-    plotly: () => onScreen(context, `${floors}plotly.html?w=${w}&h=${h}`, 'page'),
-    all: at(''),
-    ...Object.fromEntries(FIGURE5_PARTS.map((p) => [p, at(p)])),
-    none: at(FIGURE5_PARTS.join(',')),
+    surface: () => onScreen(context, `${site}embed.html?fig=surface`, 'page'),
+    plotly: () => onScreen(context, `${floors}plotly.html?${frame}`, 'page'),
+    figure5Plotly: () => onScreen(context, `${floors}figure5-plotly.html?${frame}`, 'page'),
   };
 }
 
 /** The parts of Figure 5's trace and layout that figure5-plotly.ts can leave out. */
 const FIGURE5_PARTS = ['contours', 'hover', 'colorbar', 'marks'] as const;
+
+/** Figure 5's own trace and layout in an empty page without each of its parts in turn, beside the bare trace. */
+async function surfaceParts(site: string, floors: string, context: BrowserContext) {
+  const frame = await figure5Frame(site, context);
+  const at = (drop: string) => () =>
+    onScreen(context, `${floors}figure5-plotly.html?${frame}&drop=${drop}`, 'page');
+  return {
+    plotly: () => onScreen(context, `${floors}plotly.html?${frame}`, 'page'),
+    all: at(''),
+    ...Object.fromEntries(FIGURE5_PARTS.map((p) => [p, at(p)])),
+    none: at(FIGURE5_PARTS.join(',')),
+  };
+}
 
 /** The article and its first figure in view alone in the embed page (that figure's name read from the article). */
 async function firstPages(site: string, context: BrowserContext) {

@@ -280,10 +280,9 @@ export function minimiseBySlope(
 ): { x: number; at: Slopes } {
   // Newton steps (Halley's when g gives g‴) from the guess, kept inside the bracket where g′ changes sign
   // (bisection when a step leaves it or g″ ≤ 0). Until a point is seen on one side, that side's end of
-  // [lo, hi] stands in for it
-  // (g′ < 0 left of the minimum and > 0 right of it, g being unimodal); a step past such an end checks
-  // it: the end is the answer when g rises from lo (falls to hi). The x returned is the last one
-  // evaluated, within tol of the next step.
+  // [lo, hi] stands in for it (g′ < 0 left of the minimum and > 0 right of it, g being unimodal); a step
+  // past such an end checks it: the end is the answer when g rises from lo (falls to hi). The x returned
+  // is the last one evaluated, within tol of the next step.
   let a = lo,
     b = hi,
     seenA = false,

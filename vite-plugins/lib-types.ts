@@ -1,8 +1,8 @@
 /**
  * A Vite plugin for the package build: each entry's declarations bundled into one file (by
- * dts-bundle-generator, over tsconfig.lib.json), written beside the built modules as NAME.d.ts for the ES
- * module and NAME.d.cts for the CommonJS one. A bundled declaration file imports nothing, so the same text
- * is honest for both formats; the two extensions tell TypeScript which format each describes.
+ * dts-bundle-generator, over tsconfig.lib.json), written beside the built modules as NAME.d.cts for the
+ * CommonJS module, and NAME.d.ts for the ES module as one line re-exporting it (an ES module may import a
+ * CommonJS one, and both modules export the same names; the tarball carries the declarations once).
  */
 import { writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
@@ -27,8 +27,8 @@ export function libTypes(entries: Record<string, string>): Plugin {
         { preferredConfigPath: join(ROOT, 'tsconfig.lib.json') },
       );
       names.forEach((name, i) => {
-        for (const ext of ['d.ts', 'd.cts'])
-          writeFileSync(join(options.dir as string, `${name}.${ext}`), texts[i] as string);
+        writeFileSync(join(options.dir as string, `${name}.d.cts`), texts[i] as string);
+        writeFileSync(join(options.dir as string, `${name}.d.ts`), `export * from './${name}.cjs';\n`);
       });
     },
   };

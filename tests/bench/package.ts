@@ -3,7 +3,7 @@
  * installed offline into a fresh project, then the tarball's size, the installed size, the packages the
  * install added, the gzip size of the ES module bundle, and what a consumer's Vite build keeps of it for
  * `requiredF` alone, beside the same build importing every export (the baseline, measured in this run).
- * Goals: tarball under 70 kB (a third of it the README), one package added, `requiredF` alone under 1 kB gzip.
+ * Goals (issue 12's): tarball under 60 kB (a fifth of it the README), one package added, `requiredF` alone under 1 kB gzip.
  */
 import { readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
@@ -45,7 +45,7 @@ export async function benchPackage(): Promise<boolean> {
         `every export ${kB(everything.bytes)}, ${kB(everything.gzip)} gzip (baseline)`,
     );
     const checks: [boolean, string][] = [
-      [packed.size < 70_000, `tarball ${kB(packed.size)} (goal under 70 kB)`],
+      [packed.size < 60_000, `tarball ${kB(packed.size)} (goal under 60 kB)`],
       [installed.added === 1, `installing it added ${installed.added} package(s) (goal 1)`],
       [
         alone.gzip < 1000,

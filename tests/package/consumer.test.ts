@@ -135,7 +135,7 @@ function runNode(file: string): Printed {
 }
 
 describe('the packed package', () => {
-  it('holds the built modules, their types, README, LICENSE and package.json only, under 70 kB', () => {
+  it('holds the built modules, their types, README, LICENSE and package.json only, under 60 kB', () => {
     expect(packed.files).toEqual(
       [
         'LICENSE',
@@ -146,8 +146,10 @@ describe('the packed package', () => {
         ),
       ].sort(),
     );
-    // The README travels in the package (a third of it): the budget grows with the README, not the code.
-    expect(packed.size).toBeLessThan(70_000);
+    // Issue 12's goal. The README travels in the package (a fifth of it), and each format's declarations
+    // once (the .d.ts files re-export the .d.cts ones): a README that outgrows the budget moves detail to
+    // CONTRIBUTING.md or PERFORMANCE.md.
+    expect(packed.size).toBeLessThan(60_000);
     for (const name of ['index.js', 'glsl.js']) {
       const text = readFileSync(join(installed.packageDir, 'dist-lib', name), 'utf8');
       expect(text, `${name} loads from a static path: it imports nothing`).not.toMatch(
@@ -227,15 +229,15 @@ describe('the packed package', () => {
           cwd: installed.dir,
           encoding: 'utf8',
         });
-        // import reads the .d.ts files and require the .d.cts ones.
+        // require reads the .d.cts files; import reads the .d.ts ones, which re-export them, so every
+        // resolution reads both (and a .d.ts that declared the API itself would show up here as a missing .d.cts).
         const types = listed
           .split('\n')
           .filter((line) => line.startsWith(installed.packageDir))
           .map((line) => line.slice(installed.packageDir.length + 1))
           .sort();
-        const want = name === 'bundler' ? ['d.ts'] : ['d.cts', 'd.ts'];
         expect(types, name).toEqual(
-          ['glsl', 'index'].flatMap((n) => want.map((ext) => `dist-lib/${n}.${ext}`)),
+          ['glsl', 'index'].flatMap((n) => ['d.cts', 'd.ts'].map((ext) => `dist-lib/${n}.${ext}`)),
         );
       }
     },

@@ -30,6 +30,8 @@ interface Case<A> {
   now: (a: A) => unknown;
   before: (a: A) => unknown;
   show: (a: A) => string;
+  /** Settings no control reaches (a URL's or the API's values), timed and printed beside, not in the verdict. */
+  beyond?: { label: string; settings: A[] };
 }
 
 /** Best and median of `runs` timed calls after one untimed call, in ms. */
@@ -112,6 +114,8 @@ const CASES: Case<never>[] = [
     name: "bestFactor(…, 'rms')",
     goalMs: 16,
     settings: factorSettings,
+    // r off the controls' steps of ½ takes (R·E)^r by log and exp, not by squaring (rms-quadrature.ts).
+    beyond: { label: "r off the controls' steps of ½", settings: cross([130, 150, 179], [7.3, 233.3]) },
     now: ([le, r]: [number, number]) => bestFactor(le, r, 'rms'),
     before: ([le, r]: [number, number]) => bestFactorBefore(le, r, 'rms'),
     show: ([le, r]: [number, number]) => `le ${le}, r ${r}`,
@@ -143,17 +147,10 @@ export function benchMath(withBefore: boolean): boolean {
       (withBefore ? ', and the former implementation at the worst setting (one run)' : ''),
   );
   for (const c of CASES) {
-    let worst = { best: -1, median: -1 },
-      worstBest = -1,
-      at = c.settings[0] as never;
     // One untimed pass over every setting first: the engine's tier-up (a first call several times slower)
     // would otherwise be charged to whichever setting comes first, as a slider's drag never sees it.
     for (const a of c.settings) c.now(a);
-    for (const a of c.settings) {
-      const t = timeMs(() => c.now(a), 3);
-      if (t.median > worst.median) [worst, at] = [t, a];
-      worstBest = Math.max(worstBest, t.best);
-    }
+    const { worst, worstBest, at } = worstOf(c, c.settings);
     const where = c.show(at);
     const before = withBefore ? `, before ${onceMs(() => c.before(at)).toFixed(1)} ms` : '';
     const ok = worst.median <= c.goalMs;
@@ -162,8 +159,30 @@ export function benchMath(withBefore: boolean): boolean {
       `${ok ? 'PASS' : 'FAIL'}  ${c.name}: worst median ${worst.median.toFixed(2)} ms (${where}), ` +
         `worst best ${worstBest.toFixed(2)} ms, goal ≤ ${c.goalMs} ms${before}`,
     );
+    if (c.beyond) {
+      const b = worstOf(c, c.beyond.settings);
+      console.log(
+        `      (${c.beyond.label}: worst median ${b.worst.median.toFixed(2)} ms (${c.show(b.at)}), not in the verdict)`,
+      );
+    }
   }
   return pass;
+}
+
+/** The setting of `settings` with the worst median of 3 timed calls, and the worst best-of-3. */
+function worstOf<A>(
+  c: Case<A>,
+  settings: A[],
+): { worst: { best: number; median: number }; worstBest: number; at: A } {
+  let worst = { best: -1, median: -1 },
+    worstBest = -1,
+    at = settings[0] as A;
+  for (const a of settings) {
+    const t = timeMs(() => c.now(a), 3);
+    if (t.median > worst.median) [worst, at] = [t, a];
+    worstBest = Math.max(worstBest, t.best);
+  }
+  return { worst, worstBest, at };
 }
 
 if (process.argv[1] && import.meta.url === pathToFileURL(process.argv[1]).href) {

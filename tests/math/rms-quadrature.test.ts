@@ -1,4 +1,5 @@
-/** rmsSlopes: ∫ Y² dΩ on the quadrature's nodes and its derivatives in log f, against central differences. */
+/** The RMS quadrature: rmsSlopes against central differences, and (R·E)^r by squaring against clampedPow. */
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { rmsNodes, rmsOnNodes, rmsSlopes } from '../../src/math/rms-quadrature.ts';
 
@@ -28,5 +29,27 @@ describe('rmsSlopes', () => {
         close(at.d3s, (up.d2s - down.d2s) / (2 * h), "S'''");
       }
     }
+  });
+});
+
+describe('rmsNodes: (R·E)^r by squaring for r in steps of ½', () => {
+  it('gives the RMS that clampedPow gives next to it (r and r + 1e-9, 1e-7 relative)', () => {
+    // r = k/2 takes its power by repeated squaring (and √x for odd k); r + 1e-9 takes clampedPow's log and
+    // exp. The RMS is continuous in r, so the two agree unless the squaring is wrong.
+    fc.assert(
+      fc.property(
+        fc.double({ min: 0, max: 180, noNaN: true }),
+        fc.integer({ min: 1, max: 2000 }),
+        fc.double({ min: 0.25, max: 16, noNaN: true }),
+        (le, k, f) => {
+          const r = k / 2,
+            n = f * r;
+          const exact = rmsOnNodes(rmsNodes(le, r, n), n),
+            near = rmsOnNodes(rmsNodes(le, r + 1e-9, n), n);
+          expect(Math.abs(exact - near)).toBeLessThanOrEqual(1e-7 * Math.max(near, 1e-6));
+        },
+      ),
+      { numRuns: 60, seed: 20261222 },
+    );
   });
 });

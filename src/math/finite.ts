@@ -4,7 +4,7 @@
  * search, the sweep over distance, and the highlight point. The scene, visibility and degenerate cases are
  * set out in src/math/NOTES.md ("Finite eyes and lights").
  */
-import { cosDeg, DEG, sinDeg } from './angles.ts';
+import { cosDeg, DEG, sinCosDeg, sinDeg } from './angles.ts';
 import { lobeWidth } from './hemisphere.ts';
 import { errorSurface, surfaceGrid, type ErrorSurface } from './pixel-error.ts';
 import { maxPixelError, type MaxError } from './maxima.ts';
@@ -180,10 +180,8 @@ function refine(s: Scene, sign: number, phi0: number, theta0: number, h0: number
     for (let d = 0; d < 5; d++) {
       const p = phi + (d - 2) * h,
         t = theta + (d - 2) * h;
-      cp[d] = cosDeg(p);
-      sp[d] = sinDeg(p);
-      ct[d] = cosDeg(t);
-      st[d] = sinDeg(t);
+      [sp[d], cp[d]] = sinCosDeg(p);
+      [st[d], ct[d]] = sinCosDeg(t);
     }
     let bi = 0,
       bj = 0;
@@ -300,7 +298,7 @@ const NEGLIGIBLE = 1e-12;
 const KEEP = 0.9;
 
 /** Samples per side of the smallest square bounded before it is sampled. */
-const LEAF = 2;
+const LEAF = 4;
 
 /**
  * Samples Y on the grid by branch and bound: squares (from one covering the grid, a power of two samples a
@@ -346,10 +344,10 @@ function sampleLeaf(s: Scene, g: ScanGrid, i: number, j: number): number {
   const { cosP, sinP, cosT, sinT } = g;
   let largest = 0;
   for (let ii = i; ii < Math.min(g.nP, i + LEAF); ii++) {
-    if (Number.isNaN(cosP[ii])) [cosP[ii], sinP[ii]] = [cosDeg(ii * g.hP), sinDeg(ii * g.hP)];
+    if (Number.isNaN(cosP[ii])) [sinP[ii], cosP[ii]] = sinCosDeg(ii * g.hP);
   }
   for (let jj = j; jj < Math.min(g.nT, j + LEAF); jj++) {
-    if (Number.isNaN(cosT[jj])) [cosT[jj], sinT[jj]] = [cosDeg(jj * g.hT), sinDeg(jj * g.hT)];
+    if (Number.isNaN(cosT[jj])) [sinT[jj], cosT[jj]] = sinCosDeg(jj * g.hT);
     const st = sinT[jj] as number,
       ct = cosT[jj] as number;
     for (let ii = i; ii < Math.min(g.nP, i + LEAF); ii++) {

@@ -9,7 +9,7 @@
  */
 import { cosDeg, DEG, sinDeg } from './angles.ts';
 import { compositeRule, lobeWidth, negligibleBelow } from './hemisphere.ts';
-import { clampedPow } from './models.ts';
+import { halfSteps, stepPow } from './models.ts';
 
 /** Gauss points per panel. */
 const ORDER = 12;
@@ -151,24 +151,10 @@ interface Row {
   lx: number;
   lz: number;
   r: number;
-  /** 2r when that is a whole number up to MAX_TWO_R (r in the controls' steps of ½), else 0. */
+  /** halfSteps(r): 2r when r is a multiple of ½ (all the controls allow), else 0. */
   twoR: number;
   reCut: number;
   dropBelow: number;
-}
-
-/** The largest 2r whose power halfIntegerPow takes: at most 20 squarings. */
-const MAX_TWO_R = 1 << 20;
-
-/** x^(k/2) for x in (0, 1] and a whole k ≥ 1, by repeated squaring (and √x for an odd k): clampedPow without its log and exp. */
-function halfIntegerPow(x: number, k: number): number {
-  let p = k & 1 ? Math.sqrt(x) : 1,
-    b = x;
-  for (let e = k >> 1; e > 0; e >>= 1) {
-    if (e & 1) p *= b;
-    b *= b;
-  }
-  return p;
 }
 
 /** Appends the nodes j0 … j1 − 1 of the θ rule on the meridian `row` to out. */
@@ -185,7 +171,7 @@ function pushRow(out: NodeBuffer, row: Row, rule: ThetaRule, j0: number, j1: num
     // nhTerm takes (N·H)^n.
     const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
       nh = st * c;
-    const a = re > reCut ? 255 * (twoR > 0 ? halfIntegerPow(re, twoR) : clampedPow(re, r)) : 0;
+    const a = re > reCut ? 255 * stepPow(re, r, twoR) : 0;
     if (a === 0 && nh <= dropBelow) continue;
     outW[count] = wp * (ws[j] as number) * st;
     outA[count] = a;
@@ -215,9 +201,8 @@ export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsN
   // without an R·E kink share one θ rule; a kink adds at most 7 breakpoints, so 7 panels.
   const shared = thetaRuleOn(breaks(0, Math.PI / 2, Math.PI / 2, w, [0]), true),
     out = new NodeBuffer(px.length * (shared.st.length + 7 * ORDER));
-  // r in steps of ½ (all the controls allow) takes its power by squaring, about five times faster than
-  // clampedPow's log and exp and within 1e-13 of it; any other r takes clampedPow's.
-  const twoR = Number.isInteger(2 * r) && 2 * r <= MAX_TWO_R ? 2 * r : 0;
+  // r in steps of ½ (all the controls allow) takes its power by squaring; any other r clampedPow's.
+  const twoR = halfSteps(r);
   const row: Row = { cp: 0, sp: 0, wp: 0, c: 0, logC: 0, lx, lz, r, twoR, reCut, dropBelow };
   for (let i = 0; i < px.length; i++) {
     row.cp = Math.cos(px[i] as number);

@@ -8,13 +8,10 @@ export function acosDeg(x: number): number {
   return Math.acos(Math.min(1, Math.max(-1, x))) / DEG;
 }
 
-/**
- * [sin x, cos x] for x in degrees, reduced to the nearest multiple of 90° first: exact (0, ±1) at every
- * multiple of 90°, where Math.sin(π) = 1.2e−16 would put the paper's L = [−sin a, 0, cos a] a rounding
- * off the plane N·L = 0, and odd in x as sine should be. (sinDeg and cosDeg each compute both: a loop that
- * needs both calls this once.)
- */
+/** [sin x, cos x] for x in degrees, exact at every multiple of 90° and odd in x (sinDeg and cosDeg each compute both). */
 export function sinCosDeg(x: number): [number, number] {
+  // Reduced to the nearest multiple of 90° first: exact (0, ±1) at every multiple of 90°, where Math.sin(π)
+  // = 1.2e−16 would put the paper's L = [−sin a, 0, cos a] a rounding off the plane N·L = 0.
   // Rounded half away from zero, so that the reduction (and so sine's oddness) is symmetric.
   const q = Math.sign(x) * Math.round(Math.abs(x) / 90),
     t = (x - 90 * q) * DEG;

@@ -34,25 +34,13 @@ interface Case<A> {
   beyond?: { label: string; settings: A[] };
 }
 
-/** Best and median of `runs` timed calls after one untimed call, in ms. */
-function timeMs(fn: () => unknown, runs: number): { best: number; median: number } {
-  let sink = Number(Boolean(fn()));
-  const ms: number[] = [];
-  for (let k = 0; k < runs; k++) {
-    const t0 = performance.now();
-    sink += Number(Boolean(fn()));
-    ms.push(performance.now() - t0);
-  }
-  if (sink < 0) console.log(sink); // keeps the results alive
-  ms.sort((a, b) => a - b);
-  return { best: ms[0] as number, median: ms[ms.length >> 1] as number };
-}
-
-/** One timed call, in ms (for the former implementation, seconds per call at its worst). */
-function onceMs(fn: () => unknown): number {
+/** One timed call, in ms, its result kept alive. */
+function timedMs(fn: () => unknown): number {
   const t0 = performance.now();
-  fn();
-  return performance.now() - t0;
+  const out = fn();
+  const ms = performance.now() - t0;
+  if (out === timedMs) console.log(out); // never true: keeps the result alive
+  return ms;
 }
 
 const cross = <T, U>(xs: readonly T[], ys: readonly U[]): [T, U][] =>
@@ -142,8 +130,8 @@ const CASES: Case<never>[] = [
 export function benchMath(withBefore: boolean): boolean {
   let pass = true;
   console.log(
-    'each function at every setting listed in tests/bench/math.ts, after one pass over them all, 1 warm-up + 3 runs: the worst setting by median ' +
-      '(the verdict) and the worst best-of-3 (less swayed by a loaded machine)' +
+    `each function at every setting listed in tests/bench/math.ts, after one untimed pass over them all, ${PASSES} timed passes: ` +
+      'the worst setting by its median over the passes (the verdict) and the worst best (less swayed by a loaded machine)' +
       (withBefore ? ', and the former implementation at the worst setting (one run)' : ''),
   );
   for (const c of CASES) {
@@ -152,7 +140,7 @@ export function benchMath(withBefore: boolean): boolean {
     for (const a of c.settings) c.now(a);
     const { worst, worstBest, at } = worstOf(c, c.settings);
     const where = c.show(at);
-    const before = withBefore ? `, before ${onceMs(() => c.before(at)).toFixed(1)} ms` : '';
+    const before = withBefore ? `, before ${timedMs(() => c.before(at)).toFixed(1)} ms` : '';
     const ok = worst.median <= c.goalMs;
     pass &&= ok;
     console.log(
@@ -169,19 +157,30 @@ export function benchMath(withBefore: boolean): boolean {
   return pass;
 }
 
-/** The setting of `settings` with the worst median of 3 timed calls, and the worst best-of-3. */
+/** Timed passes over a function's settings: each setting's median and best are over the passes. */
+const PASSES = 5;
+
+/**
+ * The setting of `settings` with the worst median over PASSES passes, and the worst best. Each pass times
+ * every setting once, so a burst of load from elsewhere (these shared machines have them) lands in one
+ * pass, which the median leaves out, rather than in all the runs of one setting.
+ */
 function worstOf<A>(
   c: Case<A>,
   settings: A[],
 ): { worst: { best: number; median: number }; worstBest: number; at: A } {
+  const times = settings.map(() => [] as number[]);
+  for (let pass = 0; pass < PASSES; pass++)
+    settings.forEach((a, k) => times[k]?.push(timedMs(() => c.now(a))));
   let worst = { best: -1, median: -1 },
     worstBest = -1,
     at = settings[0] as A;
-  for (const a of settings) {
-    const t = timeMs(() => c.now(a), 3);
+  settings.forEach((a, k) => {
+    const ms = (times[k] as number[]).sort((x, y) => x - y);
+    const t = { best: ms[0] as number, median: ms[ms.length >> 1] as number };
     if (t.median > worst.median) [worst, at] = [t, a];
     worstBest = Math.max(worstBest, t.best);
-  }
+  });
   return { worst, worstBest, at };
 }
 

@@ -38,12 +38,22 @@ function breaks(a: number, b: number, c: number, s: number, kinks: readonly numb
 
 /**
  * The quadrature's nodes for one [L,E] and r: weight (dΩ and the doubling included), 255·(R·E)^r, and
- * log N·H (−Infinity where N·H ≤ 0), so that (N·H)^n costs one exp.
+ * log N·H (−Infinity where N·H ≤ 0); and, since N·H = sin θ·cos(φ − φ_H), each node's meridian and its θ
+ * in the shared rule (−1 for a kink's own node) with the logs of both factors, so that (N·H)^n costs one
+ * exp per meridian and per θ of the shared rule, and one per node of a kink's rule (rmsSlopes).
  */
 export interface RmsNodes {
   w: Float64Array;
   a: Float64Array;
   logNh: Float64Array;
+  /** Each node's meridian, an index of logC. */
+  row: Int32Array;
+  /** Each node's θ as an index of logSt, or −1 for a node of a kink's own rule. */
+  theta: Int32Array;
+  /** log cos(φ − φ_H) on each meridian (−Infinity where ≤ 0). */
+  logC: Float64Array;
+  /** log sin θ at each node of the shared θ rule. */
+  logSt: Float64Array;
 }
 
 /** The θ in (0, π/2) where R·E = 0 on the meridian at φ (R·E = 2 sin²θ sin φ·A − cos a), or NaN if none. */
@@ -117,6 +127,8 @@ class NodeBuffer {
   w: Float64Array;
   a: Float64Array;
   logNh: Float64Array;
+  row: Int32Array;
+  theta: Int32Array;
   count = 0;
 
   constructor(capacity: number) {
@@ -125,24 +137,28 @@ class NodeBuffer {
       Float64Array,
       Float64Array,
     ];
+    this.row = new Int32Array(capacity);
+    this.theta = new Int32Array(capacity);
   }
 
-  /** Appends a node. */
-  push(w: number, a: number, logNh: number): void {
-    this.w[this.count] = w;
-    this.a[this.count] = a;
-    this.logNh[this.count++] = logNh;
-  }
-
-  /** The nodes pushed, as RmsNodes (views of the buffer's arrays). */
-  done(): RmsNodes {
+  /** The nodes pushed, as RmsNodes (views of the buffer's arrays), with the logs of N·H's two factors. */
+  done(logC: Float64Array, logSt: Float64Array): RmsNodes {
     const n = this.count;
-    return { w: this.w.subarray(0, n), a: this.a.subarray(0, n), logNh: this.logNh.subarray(0, n) };
+    return {
+      w: this.w.subarray(0, n),
+      a: this.a.subarray(0, n),
+      logNh: this.logNh.subarray(0, n),
+      row: this.row.subarray(0, n),
+      theta: this.theta.subarray(0, n),
+      logC,
+      logSt,
+    };
   }
 }
 
 /** One meridian φ of rmsNodes: cos φ, sin φ, its weight, N·H / sin θ and its log, and the constants. */
 interface Row {
+  i: number;
   cp: number;
   sp: number;
   wp: number;
@@ -159,9 +175,9 @@ interface Row {
 
 /** Appends the nodes j0 … j1 − 1 of the θ rule on the meridian `row` to out. */
 function pushRow(out: NodeBuffer, row: Row, rule: ThetaRule, j0: number, j1: number): void {
-  const { cp, sp, wp, c, logC, lx, lz, r, twoR, reCut, dropBelow } = row;
+  const { i, cp, sp, wp, c, logC, lx, lz, r, twoR, reCut, dropBelow } = row;
   const { st: sts, w: ws, logSt } = rule,
-    { w: outW, a: outA, logNh: outLogNh } = out;
+    { w: outW, a: outA, logNh: outLogNh, row: outRow, theta: outTheta } = out;
   let count = out.count;
   for (let j = j0; j < j1; j++) {
     const st = sts[j] as number;
@@ -175,6 +191,8 @@ function pushRow(out: NodeBuffer, row: Row, rule: ThetaRule, j0: number, j1: num
     if (a === 0 && nh <= dropBelow) continue;
     outW[count] = wp * (ws[j] as number) * st;
     outA[count] = a;
+    outRow[count] = i;
+    outTheta[count] = logSt ? j : -1;
     outLogNh[count++] =
       nh > 0 ? Math.min(0, (logSt ? (logSt[j] as number) : Math.log(st)) + logC) : -Infinity;
   }
@@ -203,15 +221,17 @@ export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsN
     out = new NodeBuffer(px.length * (shared.st.length + 7 * ORDER));
   // r in steps of ½ (all the controls allow) takes its power by squaring; any other r clampedPow's.
   const twoR = halfSteps(r);
-  const row: Row = { cp: 0, sp: 0, wp: 0, c: 0, logC: 0, lx, lz, r, twoR, reCut, dropBelow };
+  const row: Row = { i: 0, cp: 0, sp: 0, wp: 0, c: 0, logC: 0, lx, lz, r, twoR, reCut, dropBelow };
+  const logC = new Float64Array(px.length);
   for (let i = 0; i < px.length; i++) {
+    row.i = i;
     row.cp = Math.cos(px[i] as number);
     row.sp = Math.sin(px[i] as number);
     row.wp = 2 * (pw[i] as number);
     // N·H = sin θ·cos(φ − φ_H) with H = [−sin(a/2), 0, cos(a/2)]: its log is log sin θ (the rule's) plus
     // the meridian's log cos(φ − φ_H), both clamped to 1 (log 0) as N·H is.
     row.c = -row.cp * hx + row.sp * hz;
-    row.logC = row.c > 0 ? Math.log(row.c) : -Infinity;
+    row.logC = logC[i] = row.c > 0 ? Math.log(row.c) : -Infinity;
     const kink = reKinkTheta(lx, lz, row.cp, row.sp);
     if (Number.isNaN(kink)) {
       pushRow(out, row, shared, 0, shared.st.length);
@@ -223,13 +243,20 @@ export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsN
     pushRow(out, row, local, 0, local.st.length);
     pushRow(out, row, shared, to * ORDER, shared.st.length);
   }
-  return out.done();
+  return out.done(logC, shared.logSt as Float64Array);
 }
 
 /** 255·(N·H)^n at a node from its log N·H (0 where negligible, below 1e-30; 1 for n = 0, as clampedPow). */
 function nhTerm(logNh: number, n: number, logCut: number): number {
   if (n === 0) return 255;
   return logNh <= logCut ? 0 : 255 * Math.exp(n * logNh);
+}
+
+/** scale·exp(n·x) for each x of xs. */
+function expTimes(xs: Float64Array, n: number, scale = 1): Float64Array {
+  const out = new Float64Array(xs.length);
+  for (let k = 0; k < xs.length; k++) out[k] = scale * Math.exp(n * (xs[k] as number));
+  return out;
 }
 
 /** √(∫ Y² dΩ / 2π) on the nodes for the N.H exponent n. */
@@ -249,12 +276,15 @@ export function rmsSlopes(
   r: number,
   x: number,
 ): { s: number; ds: number; d2s: number; d3s: number } {
-  // One exp per node: with b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ, d²Y/dn² = −bλ², d³Y/dn³ = −bλ³.
-  // n > 0 (r > 0, as bestFactor calls it), so nhTerm's n = 0 case cannot arise and the loop spells out its
-  // other two (with the node arrays read once, a third faster than through nhTerm and q).
+  // With b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ, d²Y/dn² = −bλ², d³Y/dn³ = −bλ³. n > 0 (r > 0, as
+  // bestFactor calls it), so nhTerm's n = 0 case cannot arise. On the shared θ rule b is a product,
+  // (sin θ)^n·255cos^n(φ − φ_H), one exp per θ and per meridian; a kink's node takes its own exp (together
+  // a third faster than an exp per node, and within 1e-13 of it).
   const n = r * Math.exp(x),
     logCut = Math.log(negligibleBelow(n));
-  const { w: ws, a: as, logNh } = q;
+  const { w: ws, a: as, logNh, row, theta } = q;
+  const powSt = expTimes(q.logSt, n),
+    powC = expTimes(q.logC, n, 255);
   let s = 0,
     s1 = 0,
     s2 = 0,
@@ -267,7 +297,14 @@ export function rmsSlopes(
       s += w * a * a;
       continue;
     }
-    const b = 255 * Math.exp(n * lam),
+    const t = theta[k] as number;
+    // λ = 0 where N·H was clamped to 1: the term is 255 (the product could round above it).
+    const b =
+        lam === 0
+          ? 255
+          : t >= 0
+            ? (powSt[t] as number) * (powC[row[k] as number] as number)
+            : 255 * Math.exp(n * lam),
       y = a - b;
     s += w * y * y;
     const wbl = 2 * w * b * lam,

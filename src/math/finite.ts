@@ -373,8 +373,9 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   const g = scanGrid(s);
   sampleBestFirst(s, g, 0);
   let best: MaxError = { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
+  const starts = localExtremes(g);
   for (const sign of [1, -1]) {
-    for (const [i, j] of localExtremes(g, sign)) {
+    for (const [i, j] of starts[sign > 0 ? 0 : 1]) {
       const m = refine(s, sign, i * g.hP, j * g.hT, Math.max(g.hP, g.hT));
       if (Math.abs(m.value) > Math.abs(best.value)) best = m;
     }
@@ -382,12 +383,20 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   return best;
 }
 
+/** A candidate start: grid sample (i, j) and its sign·Y. */
+interface Start {
+  i: number;
+  j: number;
+  v: number;
+}
+
 /**
- * The (i, j) of the STARTS largest sampled values of sign·Y that are ≥ their 8 neighbours (and > 0), ties
- * in the order found; a sample no larger than the STARTS-th so far is not tested for being a local maximum.
+ * For each sign (+1, then −1), the (i, j) of the STARTS largest sampled values of sign·Y that are ≥ their 8
+ * neighbours (and > 0), ties in the order found; a sample no larger than the STARTS-th so far is not tested
+ * for being a local maximum. One pass over the sampled blocks serves both signs.
  */
-function localExtremes(g: ScanGrid, sign: number): [number, number][] {
-  const top: { i: number; j: number; v: number }[] = [];
+function localExtremes(g: ScanGrid): [[number, number][], [number, number][]] {
+  const tops: [Start[], Start[]] = [[], []];
   const keys = [...g.blocks.keys()].sort((a, b) => a - b);
   for (const k of keys) {
     const block = g.blocks.get(k) as Float64Array;
@@ -395,17 +404,21 @@ function localExtremes(g: ScanGrid, sign: number): [number, number][] {
       j0 = Math.floor(k / g.bP) * BLOCK;
     for (let j = j0; j < Math.min(g.nT, j0 + BLOCK); j++) {
       for (let i = i0; i < Math.min(g.nP, i0 + BLOCK); i++) {
-        const v = sign * (block[(j - j0) * BLOCK + (i - i0)] as number);
-        if (!(v > 0) || (top.length === STARTS && v <= (top[STARTS - 1] as { v: number }).v)) continue;
+        const y = block[(j - j0) * BLOCK + (i - i0)] as number;
+        if (y === 0 || Number.isNaN(y)) continue;
+        const sign = y > 0 ? 1 : -1,
+          top = tops[y > 0 ? 0 : 1],
+          v = sign * y;
+        if (top.length === STARTS && v <= (top[STARTS - 1] as Start).v) continue;
         if (!isLocalMax(g, block, i, j, sign, v)) continue;
         let at = top.length;
-        while (at > 0 && (top[at - 1] as { v: number }).v < v) at--;
+        while (at > 0 && (top[at - 1] as Start).v < v) at--;
         top.splice(at, 0, { i, j, v });
         if (top.length > STARTS) top.pop();
       }
     }
   }
-  return top.map((e) => [e.i, e.j]);
+  return [tops[0].map((e) => [e.i, e.j]), tops[1].map((e) => [e.i, e.j])];
 }
 
 /**

@@ -32,12 +32,8 @@ export interface FiniteSurfaceOptions extends FiniteOptions {
   nTheta: number;
 }
 
-/** The checked scene, with everything a sample needs precomputed (the bound's part, and more). */
-interface Scene extends BoundScene {
-  /** H when both are at infinity: [−sin(a/2), 0, cos(a/2)]. */
-  hx: number;
-  hz: number;
-}
+/** The checked scene, with everything a sample needs precomputed (what the bound reads, too). */
+type Scene = BoundScene;
 
 /** Throws unless d is Infinity or a finite number above 1 (outside the unit sphere); returns it. */
 function distance(name: string, d: number): number {
@@ -65,14 +61,13 @@ function sceneOf(o: FiniteOptions): Scene {
     lightDist,
     ldx: 0 - sinDeg(leDeg),
     ldz: cosDeg(leDeg),
-    hx: 0 - sinDeg(leDeg / 2),
-    hz: cosDeg(leDeg / 2),
   };
 }
 
 /**
  * Y at the point with unit normal N of the scene, or 0 where the eye cannot see it (E·N < 0) or, with the
- * cut-off, where N·L ≤ 0. With both at infinity the arithmetic is errorSurface's, operation for operation.
+ * cut-off, where N·L ≤ 0. Never called with both at infinity: errorSurfaceFinite and maxPixelErrorFinite
+ * hand that case to errorSurface and maxPixelError.
  */
 function sceneY(s: Scene, nx: number, ny: number, nz: number): number {
   let ex = 0,
@@ -105,16 +100,11 @@ function sceneY(s: Scene, nx: number, ny: number, nz: number): number {
   if (s.cutoff && nl <= 0) return 0;
   // Both dot products are clamped to 1 where they are formed (see errorSurface).
   const re = Math.min(1, 2 * en * nl - (lx * ex + ly * ey + lz * ez));
-  let nh: number;
-  if (s.eyeInf && s.lightInf) nh = nx * s.hx + nz * s.hz;
-  else {
-    const hx = lx + ex,
-      hy = ly + ey,
-      hz = lz + ez;
-    const h2 = hx * hx + hy * hy + hz * hz;
-    nh = h2 > 0 ? (nl + en) / Math.sqrt(h2) : 0;
-  }
-  nh = Math.min(1, nh);
+  const hx = lx + ex,
+    hy = ly + ey,
+    hz = lz + ez;
+  const h2 = hx * hx + hy * hy + hz * hz;
+  const nh = Math.min(1, h2 > 0 ? (nl + en) / Math.sqrt(h2) : 0);
   return 255 * (clampedPow(re, s.r) - clampedPow(nh, s.n));
 }
 

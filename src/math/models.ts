@@ -15,7 +15,7 @@ export function clampedPow(x: number, e: number): number {
   return x > 0 ? Math.exp(e * Math.log(x)) : e === 0 ? 1 : 0;
 }
 
-/** 2e when e ≥ 0 is a multiple of ½ up to 2^19 (the controls' steps of r), for halfIntegerPow; else 0. */
+/** 2e when e > 0 is a multiple of ½ up to 2^19 (the r control moves in steps of ½), for halfIntegerPow; else 0. */
 export function halfSteps(e: number): number {
   return Number.isInteger(2 * e) && e > 0 && 2 * e <= 1 << 20 ? 2 * e : 0;
 }

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { blinnSpecular, phongSpecular, pixelError } from '../../src/math/index.ts';
-import { clampedPow } from '../../src/math/models.ts';
+import { clampedPow, halfSteps, stepPow } from '../../src/math/models.ts';
 
 const RUNS = { numRuns: 300 };
 const dotValue = fc.double({ min: -1, max: 1, noNaN: true });
@@ -133,5 +133,32 @@ describe('pixelError', () => {
     expect(() => phongSpecular(0.5, -3)).toThrow(/r must be/);
     expect(() => blinnSpecular(0.5, Number.POSITIVE_INFINITY)).toThrow(/n must be/);
     expect(() => phongSpecular(0.5, 2, Number.NaN, true)).toThrow(/nl must be/);
+  });
+});
+
+describe('stepPow: x^e by squaring for e in steps of ½', () => {
+  it('halfSteps gives 2e for e a positive multiple of ½ up to 2^19, and 0 otherwise', () => {
+    expect([0.5, 1, 7.5, 1000, 2 ** 19].map(halfSteps)).toEqual([1, 2, 15, 2000, 2 ** 20]);
+    expect([0, 0.3, 7.25, 2 ** 19 + 0.5, -1, NaN, Infinity].map(halfSteps)).toEqual([0, 0, 0, 0, 0, 0, 0]);
+  });
+
+  it('agrees with clampedPow to 1e-12 relative, and is 0 at x ≤ 0 as clampedPow is', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 1e-3, max: 1, noNaN: true }),
+        fc.integer({ min: 1, max: 2000 }),
+        (x, k) => {
+          const e = k / 2,
+            want = clampedPow(x, e);
+          expect(Math.abs(stepPow(x, e, halfSteps(e)) - want)).toBeLessThanOrEqual(1e-12 * want + 1e-300);
+        },
+      ),
+      { numRuns: 500, seed: 1222 },
+    );
+    expect(stepPow(0, 5, halfSteps(5))).toBe(0);
+    expect(stepPow(-0.5, 2.5, halfSteps(2.5))).toBe(0);
+    // Off the steps it is clampedPow itself, 0^0 = 1 included.
+    expect(stepPow(0.7, 7.3, halfSteps(7.3))).toBe(clampedPow(0.7, 7.3));
+    expect(stepPow(0, 0, halfSteps(0))).toBe(1);
   });
 });

@@ -207,7 +207,8 @@ const BLOCK = 8;
 
 /**
  * The coarse grid of maxPixelErrorFinite: nP × nT samples hP and hT degrees apart, the sines and cosines of
- * the rows and columns sampled, and Y on the blocks (BLOCK × BLOCK samples, bP × bT of them) sampled.
+ * the rows and columns sampled and of the squares' centres (by i + i1 and j + j1, twice their index), and Y
+ * on the blocks (BLOCK × BLOCK samples, bP × bT of them) sampled.
  */
 interface ScanGrid {
   nP: number;
@@ -218,6 +219,10 @@ interface ScanGrid {
   sinP: Float64Array;
   cosT: Float64Array;
   sinT: Float64Array;
+  midCosP: Float64Array;
+  midSinP: Float64Array;
+  midCosT: Float64Array;
+  midSinT: Float64Array;
   bP: number;
   bT: number;
   blocks: Map<number, Float64Array>;
@@ -230,14 +235,31 @@ function scanGrid(s: Scene): ScanGrid {
     nT = Math.min(2048, Math.ceil(90 / step)) + 1;
   const hP = 180 / (nP - 1),
     hT = 90 / (nT - 1);
-  // The sines and cosines are filled in as samples need them (NaN until then): most rows and columns are never sampled.
-  const cosP = new Float64Array(nP).fill(NaN),
-    sinP = new Float64Array(nP).fill(NaN),
-    cosT = new Float64Array(nT).fill(NaN),
-    sinT = new Float64Array(nT).fill(NaN);
+  // The sines and cosines are filled in as samples and squares need them (NaN until then): most rows and
+  // columns are never sampled.
+  const unset = (n: number) => new Float64Array(n).fill(NaN);
+  type Four = [Float64Array, Float64Array, Float64Array, Float64Array];
+  const [cosP, sinP, midCosP, midSinP] = [nP, nP, 2 * nP, 2 * nP].map(unset) as Four,
+    [cosT, sinT, midCosT, midSinT] = [nT, nT, 2 * nT, 2 * nT].map(unset) as Four;
   const bP = Math.ceil(nP / BLOCK),
     bT = Math.ceil(nT / BLOCK);
-  return { nP, nT, hP, hT, cosP, sinP, cosT, sinT, bP, bT, blocks: new Map() };
+  return {
+    nP,
+    nT,
+    hP,
+    hT,
+    cosP,
+    sinP,
+    cosT,
+    sinT,
+    midCosP,
+    midSinP,
+    midCosT,
+    midSinT,
+    bP,
+    bT,
+    blocks: new Map(),
+  };
 }
 
 /** Y at grid sample (i, j), 0 in a block not sampled (where |Y| is below the bound that skipped it). */
@@ -257,12 +279,23 @@ const CENTRE = new Float64Array(4);
 function squareCentre(g: ScanGrid, i: number, j: number, size: number): Float64Array {
   const i1 = Math.min(g.nP - 1, i + size - 1),
     j1 = Math.min(g.nT - 1, j + size - 1);
-  const t = ((j + j1) / 2) * g.hT * DEG,
-    p = ((i + i1) / 2) * g.hP * DEG,
-    st = Math.sin(t);
-  CENTRE[0] = -st * Math.cos(p);
-  CENTRE[1] = Math.cos(t);
-  CENTRE[2] = st * Math.sin(p);
+  // Many squares share a centre's row or column: their sines and cosines are computed once.
+  const kP = i + i1,
+    kT = j + j1;
+  if (Number.isNaN(g.midCosP[kP])) {
+    const p = (kP / 2) * g.hP * DEG;
+    g.midCosP[kP] = Math.cos(p);
+    g.midSinP[kP] = Math.sin(p);
+  }
+  if (Number.isNaN(g.midCosT[kT])) {
+    const t = (kT / 2) * g.hT * DEG;
+    g.midCosT[kT] = Math.cos(t);
+    g.midSinT[kT] = Math.sin(t);
+  }
+  const st = g.midSinT[kT] as number;
+  CENTRE[0] = -st * (g.midCosP[kP] as number);
+  CENTRE[1] = g.midCosT[kT] as number;
+  CENTRE[2] = st * (g.midSinP[kP] as number);
   const dP = (i1 - i) * g.hP,
     dT = (j1 - j) * g.hT;
   CENTRE[3] = (Math.sqrt(dP * dP + dT * dT) * DEG) / 2;

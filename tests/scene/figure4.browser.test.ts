@@ -151,11 +151,17 @@ describe('Figure 4 linked to Figure 5', () => {
 
     const canvas = page.locator('.lab-canvas');
     await canvas.scrollIntoViewIfNeeded();
-    const box = await canvas.boundingBox();
-    if (!box) throw new Error('no lab canvas');
-    // A point on the first sphere, off its centre.
-    await page.mouse.move(box.x + box.width / 6 + box.width * 0.05, box.y + box.height * 0.4);
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    // A point on the first sphere, off its centre. The article lays sections out as they come near, so the
+    // canvas may still move after the scroll: each try measures it again before moving the pointer.
+    await expect
+      .poll(async () => {
+        const box = await canvas.boundingBox();
+        if (!box) return '';
+        await page.mouse.move(box.x + box.width / 6 + box.width * 0.05, box.y + box.height * 0.4);
+        return page.textContent('.figure4-from');
+      })
+      .toContain('N from a lab sphere');
+    await frames();
     const shown = await page.evaluate(() => {
       const dts = [...document.querySelectorAll('.lab-readout dt')];
       return dts.find((d) => d.textContent === 'φ, θ')?.nextElementSibling?.textContent ?? '';

@@ -151,8 +151,9 @@ describe('Figure 4 linked to Figure 5', () => {
 
     const canvas = page.locator('.lab-canvas');
     await canvas.scrollIntoViewIfNeeded();
-    // A point on the first sphere, off its centre. The article lays sections out as they come near, so the
-    // canvas may still move after the scroll: each try measures it again before moving the pointer.
+    // A point on the first sphere, off its centre. One move right after the scroll missed the sphere in 3 of
+    // 4 runs on 2026-12-22 (the page records no layout shift; the lab, or the figures mounting as they come
+    // near, had not settled): each try measures the canvas again and moves the pointer there.
     await expect
       .poll(async () => {
         const box = await canvas.boundingBox();

@@ -113,7 +113,7 @@ function bestForRms(leDeg: number, r: number): BestFactor {
   // The guess: the large-r 'max' optimum 4cos([L,E]/2), at least 0.7, raised for small r (measured within
   // 40% of the RMS optimum over [L,E] and r; Halley's steps do the rest).
   const guess = Math.log(Math.max(0.7, bestFactorLimit(leDeg).f) * (1 + 1 / (2 * r)));
-  const { x, at } = minimiseBySlope((t) => rmsSlopes(nodes, r, t), lo, hi, NEWTON_LAST, guess);
+  const { x, at } = minimiseBySlope((t) => rmsSlopes(nodes, r * Math.exp(t)), lo, hi, NEWTON_LAST, guess);
   // The last Newton step (at most NEWTON_LAST) is taken on the quadratic model instead of evaluated: x to
   // O(step²) and S to O(step³), both far below 1e-12 relative.
   const step = at.d2s > 0 ? -at.ds / at.d2s : 0;

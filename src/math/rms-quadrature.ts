@@ -184,7 +184,7 @@ function pushRow(out: NodeBuffer, row: Row, rule: ThetaRule, j0: number, j1: num
     const nx = -st * cp,
       nz = st * sp;
     // R·E = 2(N·E)(N·L) − L·E with E = [0, 0, 1], clamped to 1. (R·E)^r below 1e-30 is taken as 0, as
-    // nhTerm takes (N·H)^n.
+    // rmsSlopes takes (N·H)^n.
     const re = Math.min(1, 2 * nz * (nx * lx + nz * lz) - lz),
       nh = st * c;
     const a = re > reCut ? 255 * stepPow(re, r, twoR) : 0;
@@ -246,12 +246,6 @@ export function rmsNodes(leDeg: number, r: number, nMax: number, nMin = 0): RmsN
   return out.done(logC, shared.logSt as Float64Array);
 }
 
-/** 255·(N·H)^n at a node from its log N·H (0 where negligible, below 1e-30; 1 for n = 0, as clampedPow). */
-function nhTerm(logNh: number, n: number, logCut: number): number {
-  if (n === 0) return 255;
-  return logNh <= logCut ? 0 : 255 * Math.exp(n * logNh);
-}
-
 /** scale·exp(n·x) for each x of xs. */
 function expTimes(xs: Float64Array, n: number, scale = 1): Float64Array {
   const out = new Float64Array(xs.length);
@@ -259,29 +253,21 @@ function expTimes(xs: Float64Array, n: number, scale = 1): Float64Array {
   return out;
 }
 
-/** √(∫ Y² dΩ / 2π) on the nodes for the N.H exponent n. */
+/** √(∫ Y² dΩ / 2π) on the nodes for the N.H exponent n (rmsSlopes' S; for n = 0, (N·H)^0 = 1 everywhere). */
 export function rmsOnNodes(q: RmsNodes, n: number): number {
-  const logCut = Math.log(negligibleBelow(n));
   let total = 0;
-  for (let k = 0; k < q.w.length; k++) {
-    const y = (q.a[k] as number) - nhTerm(q.logNh[k] as number, n, logCut);
-    total += (q.w[k] as number) * y * y;
-  }
+  if (n > 0) total = rmsSlopes(q, n).s;
+  else for (let k = 0; k < q.w.length; k++) total += (q.w[k] as number) * ((q.a[k] as number) - 255) ** 2;
   return Math.sqrt(total / (2 * Math.PI));
 }
 
-/** S(x) = ∫ Y² dΩ on the nodes for n = r·e^x (x = log f), and its first three derivatives in x. */
-export function rmsSlopes(
-  q: RmsNodes,
-  r: number,
-  x: number,
-): { s: number; ds: number; d2s: number; d3s: number } {
-  // With b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ, d²Y/dn² = −bλ², d³Y/dn³ = −bλ³. n > 0 (r > 0, as
-  // bestFactor calls it), so nhTerm's n = 0 case cannot arise. On the shared θ rule b is a product,
-  // (sin θ)^n·255cos^n(φ − φ_H), one exp per θ and per meridian; a kink's node takes its own exp (together
-  // a third faster than an exp per node, and within 1e-13 of it).
-  const n = r * Math.exp(x),
-    logCut = Math.log(negligibleBelow(n));
+/** S = ∫ Y² dΩ on the nodes for the N.H exponent n > 0, and its first three derivatives in log n (= in log f). */
+export function rmsSlopes(q: RmsNodes, n: number): { s: number; ds: number; d2s: number; d3s: number } {
+  // With b = 255(N·H)^n and λ = log N·H, dY/dn = −bλ, d²Y/dn² = −bλ², d³Y/dn³ = −bλ³; b is taken as 0
+  // where negligible (below 1e-30). On the shared θ rule b is a product, (sin θ)^n·255cos^n(φ − φ_H), one
+  // exp per θ and per meridian; a kink's node takes its own exp (together a third faster than an exp per
+  // node, and within 1e-13 of it).
+  const logCut = Math.log(negligibleBelow(n));
   const { w: ws, a: as, logNh, row, theta } = q;
   const powSt = expTimes(q.logSt, n),
     powC = expTimes(q.logC, n, 255);
@@ -313,6 +299,6 @@ export function rmsSlopes(
     s2 += wbl2 * (b - y);
     s3 += wbl2 * lam * (3 * b - y);
   }
-  // d/dx = n·d/dn: d²/dx² = n²·d²/dn² + n·d/dn, d³/dx³ = n³·d³/dn³ + 3n²·d²/dn² + n·d/dn.
+  // With x = log n, d/dx = n·d/dn: d²/dx² = n²·d²/dn² + n·d/dn, d³/dx³ = n³·d³/dn³ + 3n²·d²/dn² + n·d/dn.
   return { s, ds: n * s1, d2s: n * n * s2 + n * s1, d3s: n * n * n * s3 + 3 * n * n * s2 + n * s1 };
 }

@@ -1,10 +1,26 @@
-/** The RMS quadrature: rmsSlopes against central differences, and (R·E)^r by squaring against clampedPow. */
+/**
+ * The RMS quadrature: rmsSlopes' S against the nodes summed with an exp per node, its derivatives against
+ * central differences, and (R·E)^r by squaring against clampedPow.
+ */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { rmsNodes, rmsOnNodes, rmsSlopes } from '../../src/math/rms-quadrature.ts';
+import { negligibleBelow } from '../../src/math/hemisphere.ts';
+import { rmsNodes, rmsOnNodes, rmsSlopes, type RmsNodes } from '../../src/math/rms-quadrature.ts';
+
+/** ∫ Y² dΩ on the nodes with (N·H)^n = exp(n·log N·H) at each node (0 below 1e-30), not rmsSlopes' products. */
+function sumPerNode(q: RmsNodes, n: number): number {
+  const logCut = Math.log(negligibleBelow(n));
+  let s = 0;
+  for (let k = 0; k < q.w.length; k++) {
+    const lam = q.logNh[k] as number,
+      y = (q.a[k] as number) - (lam <= logCut ? 0 : 255 * Math.exp(n * lam));
+    s += (q.w[k] as number) * y * y;
+  }
+  return s;
+}
 
 describe('rmsSlopes', () => {
-  it('gives S = 2π·RMS² and its first three derivatives in log f (central differences, 1e-5 relative)', () => {
+  it('gives S (an exp per node, 1e-12; = 2π·RMS²) and its first three derivatives in log f (central differences, 1e-5 relative)', () => {
     for (const [le, r] of [
       [0, 10],
       [90, 3],
@@ -16,13 +32,15 @@ describe('rmsSlopes', () => {
       for (const f of [0.5, 1, 3.7]) {
         const x = Math.log(f),
           h = 1e-4;
-        const at = rmsSlopes(q, r, x),
-          up = rmsSlopes(q, r, x + h),
-          down = rmsSlopes(q, r, x - h);
+        const at = rmsSlopes(q, r * Math.exp(x)),
+          up = rmsSlopes(q, r * Math.exp(x + h)),
+          down = rmsSlopes(q, r * Math.exp(x - h));
         const close = (got: number, want: number, what: string) =>
           expect(Math.abs(got - want), `${what} at [L,E] ${le}, r ${r}, f ${f}`).toBeLessThanOrEqual(
             1e-5 * Math.max(Math.abs(want), 1e-3 * at.s),
           );
+        const exact = sumPerNode(q, r * Math.exp(x));
+        expect(Math.abs(at.s - exact), `S at [L,E] ${le}, r ${r}, f ${f}`).toBeLessThanOrEqual(1e-12 * exact);
         close(at.s, 2 * Math.PI * rmsOnNodes(q, f * r) ** 2, 'S');
         close(at.ds, (up.s - down.s) / (2 * h), "S'");
         close(at.d2s, (up.ds - down.ds) / (2 * h), "S''");

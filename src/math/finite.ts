@@ -279,7 +279,9 @@ const CENTRE = new Float64Array(4);
 function squareCentre(g: ScanGrid, i: number, j: number, size: number): Float64Array {
   const i1 = Math.min(g.nP - 1, i + size - 1),
     j1 = Math.min(g.nT - 1, j + size - 1);
-  // Many squares share a centre's row or column: their sines and cosines are computed once.
+  // Many squares share a centre's row or column: their sines and cosines are computed once. By Math.sin in
+  // radians, not sinCosDeg (the samples', exact at multiples of 90°): the bound needs no exact zeros, and
+  // one cache for both, by half-steps, measured 1.5–2 % slower.
   const kP = i + i1,
     kT = j + j1;
   if (Number.isNaN(g.midCosP[kP])) {

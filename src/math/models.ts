@@ -2,9 +2,10 @@
  * The two specular models (section "Some History"): Phong's (R·E)^r and Blinn's (N·H)^n. Negative dot
  * products are clamped to 0 and those past 1 (a rounding of unit vectors) to 1, and 0^0 = 1, so an exponent of 0 gives a constant 1. With `cutoff`, the term
  * is 0 where N·L ≤ 0, as most renderers do (the discontinuity the paper points out in Figure 2).
- * The GLSL chunks in src/shaders mirror these functions under the same names. The three model functions
- * check their arguments (a RangeError names a non-finite dot product or a negative or non-finite exponent);
- * the inner loops of errors.ts call clampedPow on numbers already checked.
+ * The GLSL chunks in src/shaders mirror these functions under the same names (stepPow, a CPU loop's
+ * clampedPow, has no twin). The three model functions check their arguments (a RangeError names a
+ * non-finite dot product or a negative or non-finite exponent); the inner loops of the error surfaces,
+ * searches and quadratures call clampedPow on numbers already checked.
  */
 import { blinnExponentOf, exponent, finite } from './validate.ts';
 
@@ -21,9 +22,9 @@ export function halfSteps(e: number): number {
 }
 
 /** x^(k/2) for x in (0, 1] and a whole k ≥ 1 (halfSteps), by repeated squaring and √x for an odd k. */
-export function halfIntegerPow(x: number, k: number): number {
+function halfIntegerPow(x: number, k: number): number {
   // At most 20 squarings: about five times faster than clampedPow's log and exp, within 1e-13 of it. The
-  // CPU's searches and quadratures use it for r; the shaders keep pow.
+  // RMS quadrature takes (R·E)^r by it (stepPow); the shaders, and the searches, keep clampedPow.
   let p = k & 1 ? Math.sqrt(x) : 1,
     b = x;
   for (let e = k >> 1; e > 0; e >>= 1) {

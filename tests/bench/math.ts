@@ -71,8 +71,8 @@ const sweepSettings: DistanceSweepOptions[] = cross(
 
 /**
  * bestFactor reads the article's [L,E] and r, so its settings span both controls: [L,E] every 20° and
- * closer near 180°, where the optima move fastest, and r from 0.1 to 1000 about three to a decade (its
- * slowest settings lie between the decades: (130°, 5) and (150°, 200) for 'rms', (130°, 0.5) for 'max').
+ * closer near 180°, where the optima move fastest, and r from 0.1 to 1000 about three to a decade (the
+ * slowest settings often lie between the decades, and move from run to run: the bench prints each one's).
  */
 const factorSettings = cross(
   [0, 20, 40, 60, 80, 100, 120, 130, 140, 150, 160, 165, 170, 175, 179, 180],

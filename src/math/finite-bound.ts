@@ -5,6 +5,11 @@
  */
 import { clampedPow } from './models.ts';
 
+/** clampedPow(x, e), with x below `zero` (powZeroBelow(e)) skipped as the 0 it would give. */
+export function zeroOrPow(x: number, e: number, zero: number): number {
+  return x < zero ? 0 : clampedPow(x, e);
+}
+
 /** What the bound reads of a finite scene (finite.ts's Scene has all of it). */
 export interface BoundScene {
   r: number;
@@ -17,6 +22,9 @@ export interface BoundScene {
   /** The light's direction from the centre, [ldx, 0, ldz]. */
   ldx: number;
   ldz: number;
+  /** powZeroBelow(r) and powZeroBelow(n): R·E and N·H below these give a power of exactly 0. */
+  reZero: number;
+  nhZero: number;
 }
 
 /**
@@ -121,7 +129,7 @@ export function finiteBound(s: BoundScene, nx: number, ny: number, nz: number, d
       nh0 + nhGradient(nh0, sx / sLen, sy / sLen, sz / sLen, sLen) * delta + (curvature / 2) * delta * delta,
     );
   }
-  return 255 * Math.max(clampedPow(Math.min(1, re), s.r), clampedPow(Math.min(1, nh), s.n));
+  return 255 * Math.max(zeroOrPow(Math.min(1, re), s.r, s.reZero), zeroOrPow(Math.min(1, nh), s.n, s.nhZero));
 }
 
 /** |∇(R·E)| at AT's N, R·E = 2(N·E)(N·L) − L·E with E and L turning as N moves. */

@@ -16,6 +16,13 @@ export function clampedPow(x: number, e: number): number {
   return x > 0 ? Math.exp(e * Math.log(x)) : e === 0 ? 1 : 0;
 }
 
+/** The x below which clampedPow(x, e) is exactly 0, e·log x being below −745 where exp underflows; −∞ for e = 0. */
+export function powZeroBelow(e: number): number {
+  // A margin of 5 past the underflow keeps a rounding of log x from mattering: a skip by this returns the
+  // same 0 that clampedPow would.
+  return e > 0 ? Math.exp(-750 / e) : -Infinity;
+}
+
 /** 2e when e > 0 is a multiple of ½ up to 2^19 (the r control moves in steps of ½), for halfIntegerPow; else 0. */
 export function halfSteps(e: number): number {
   return Number.isInteger(2 * e) && e > 0 && 2 * e <= 1 << 20 ? 2 * e : 0;

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { blinnSpecular, phongSpecular, pixelError } from '../../src/math/index.ts';
-import { clampedPow, halfSteps, stepPow } from '../../src/math/models.ts';
+import { clampedPow, halfSteps, powZeroBelow, stepPow } from '../../src/math/models.ts';
 
 const RUNS = { numRuns: 300 };
 const dotValue = fc.double({ min: -1, max: 1, noNaN: true });
@@ -160,5 +160,37 @@ describe('stepPow: x^e by squaring for e in steps of ½', () => {
     // Off the steps it is clampedPow itself, 0^0 = 1 included.
     expect(stepPow(0.7, 7.3, halfSteps(7.3))).toBe(clampedPow(0.7, 7.3));
     expect(stepPow(0, 0, halfSteps(0))).toBe(1);
+  });
+});
+
+describe('powZeroBelow: where clampedPow underflows to exactly 0', () => {
+  it('every x below it gives clampedPow(x, e) = 0, for e from 1e-3 to 1e7', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 1e-3, max: 1e7, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (e, u) => {
+          const zero = powZeroBelow(e);
+          // Just below the threshold, and anywhere below it.
+          expect(clampedPow(zero * (1 - 2 ** -52), e)).toBe(0);
+          expect(clampedPow(zero * u, e)).toBe(0);
+        },
+      ),
+      { numRuns: 500 },
+    );
+  });
+
+  it('is close to the true underflow point, so the skip is not idle: x a little above it gives a power > 0', () => {
+    for (const e of [1, 4, 40, 1000, 16_000]) {
+      const zero = powZeroBelow(e);
+      // exp underflows near −745.13; at e·log x = −740 the power is a normal number, above the threshold.
+      expect(clampedPow(Math.exp(-740 / e), e)).toBeGreaterThan(0);
+      expect(Math.exp(-740 / e)).toBeGreaterThan(zero);
+    }
+  });
+
+  it('is −∞ for e = 0, where 0^0 = 1 and nothing may be skipped', () => {
+    expect(powZeroBelow(0)).toBe(-Infinity);
+    expect(clampedPow(0, 0)).toBe(1);
   });
 });

@@ -3,11 +3,17 @@
  * at finite distances: what finite.ts's search prunes its grid by. NOTES.md ("Finite eyes and lights")
  * derives the rates and curvatures it uses.
  */
-import { clampedPow } from './models.ts';
+import { clampedPow, stepPow } from './models.ts';
 
-/** clampedPow(x, e), with x below `zero` (powZeroBelow(e)) skipped as the 0 it would give. */
-export function zeroOrPow(x: number, e: number, zero: number): number {
-  return x < zero ? 0 : clampedPow(x, e);
+/** (R·E)^r of the scene for R·E ≤ 1 (eq. 1's Phong term): 0 below reZero, by squaring when 2r is whole (stepPow). */
+export function rePow(s: BoundScene, re: number): number {
+  return re < s.reZero ? 0 : stepPow(re, s.r, s.twoR);
+}
+
+/** (N·H)^n of the scene for N·H ≤ 1 (eq. 2's Blinn term): 0 below nhZero, else by log and exp. */
+export function nhPow(s: BoundScene, nh: number): number {
+  // Not by squaring: n = f·r runs to 16 000, where its ~14 squarings are slower than a log and an exp.
+  return nh < s.nhZero ? 0 : clampedPow(nh, s.n);
 }
 
 /** What the bound reads of a finite scene (finite.ts's Scene has all of it). */
@@ -25,6 +31,8 @@ export interface BoundScene {
   /** powZeroBelow(r) and powZeroBelow(n): R·E and N·H below these give a power of exactly 0. */
   reZero: number;
   nhZero: number;
+  /** halfSteps(r): 2r when r is a multiple of ½ (every value the r control takes), else 0. */
+  twoR: number;
 }
 
 /**
@@ -129,7 +137,7 @@ export function finiteBound(s: BoundScene, nx: number, ny: number, nz: number, d
       nh0 + nhGradient(nh0, sx / sLen, sy / sLen, sz / sLen, sLen) * delta + (curvature / 2) * delta * delta,
     );
   }
-  return 255 * Math.max(zeroOrPow(Math.min(1, re), s.r, s.reZero), zeroOrPow(Math.min(1, nh), s.n, s.nhZero));
+  return 255 * Math.max(rePow(s, Math.min(1, re)), nhPow(s, Math.min(1, nh)));
 }
 
 /** |∇(R·E)| at AT's N, R·E = 2(N·E)(N·L) − L·E with E and L turning as N moves. */

@@ -9,9 +9,9 @@ import { lobeWidth } from './hemisphere.ts';
 import { errorSurface, surfaceGrid, type ErrorSurface } from './pixel-error.ts';
 import { maxPixelError, type MaxError } from './maxima.ts';
 import { bisectWhere } from './minimise.ts';
-import { finiteBound, zeroOrPow, type BoundScene } from './finite-bound.ts';
+import { finiteBound, nhPow, rePow, type BoundScene } from './finite-bound.ts';
 import { MaxHeap } from './max-heap.ts';
-import { powZeroBelow } from './models.ts';
+import { halfSteps, powZeroBelow } from './models.ts';
 import { blinnExponentOf, exponent, finite, inRange, integerInRange, sampledExponents } from './validate.ts';
 
 /** The scene of a finite-distance error: [L,E], r, f, the eye and light distances, the N·L cut-off. */
@@ -62,6 +62,7 @@ function sceneOf(o: FiniteOptions): Scene {
     ldx: 0 - sinDeg(leDeg),
     ldz: cosDeg(leDeg),
     reZero: powZeroBelow(r),
+    twoR: halfSteps(r),
     nhZero: powZeroBelow(n),
   };
 }
@@ -107,7 +108,7 @@ function sceneY(s: Scene, nx: number, ny: number, nz: number): number {
     hz = lz + ez;
   const h2 = hx * hx + hy * hy + hz * hz;
   const nh = Math.min(1, h2 > 0 ? (nl + en) / Math.sqrt(h2) : 0);
-  return 255 * (zeroOrPow(re, s.r, s.reZero) - zeroOrPow(nh, s.n, s.nhZero));
+  return 255 * (rePow(s, re) - nhPow(s, nh));
 }
 
 /** Y at the paper's (φ, θ) in degrees for the scene. */

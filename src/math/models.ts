@@ -31,7 +31,8 @@ export function halfSteps(e: number): number {
 /** x^(k/2) for x in (0, 1] and a whole k ≥ 1 (halfSteps), by repeated squaring and √x for an odd k. */
 function halfIntegerPow(x: number, k: number): number {
   // At most 20 squarings: about five times faster than clampedPow's log and exp, within 1e-13 of it. The
-  // RMS quadrature takes (R·E)^r by it (stepPow); the shaders, and the searches, keep clampedPow.
+  // RMS quadrature and the finite-distance search take (R·E)^r by it (stepPow); the shaders, and the
+  // other searches, keep clampedPow.
   let p = k & 1 ? Math.sqrt(x) : 1,
     b = x;
   for (let e = k >> 1; e > 0; e >>= 1) {

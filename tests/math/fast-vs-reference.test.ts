@@ -17,6 +17,7 @@ import {
   maxErrorAgainstDistance as sweepRef,
   maxPixelErrorFinite as finiteRef,
 } from '../support/math-reference/finite.ts';
+import { yFinite } from './first-principles.ts';
 import { errorSurface as surfaceRef } from '../support/math-reference/pixel-error.ts';
 import { leWhereStdReaches as stdRef } from '../support/math-reference/thresholds.ts';
 
@@ -28,7 +29,12 @@ const SCENES: Pick<FiniteOptions, 'eyeDist' | 'lightDist'>[] = [
   { eyeDist: 20, lightDist: 20 },
 ];
 
-/** maxPixelErrorFinite and the full-grid search agree on `o`: the value to 1e-7, the normal where it is unique. */
+/**
+ * maxPixelErrorFinite and the full-grid search agree on `o`: the value to 1e-7, and the normal reported
+ * attains the reference's extreme, from first principles, to 1e-9. Where the extreme is unique that is its
+ * normal (1e-3° away, Y already differs by more at r ≥ 10); where it ties (a ring at [L,E] = 0°, the eye
+ * and light on one axis; a mirror pair equal to rounding) either search may report any of the tied normals.
+ */
 function expectSameExtreme(o: FiniteOptions): void {
   const a = maxPixelErrorFinite(o),
     b = finiteRef(o);
@@ -37,13 +43,13 @@ function expectSameExtreme(o: FiniteOptions): void {
   // |Y| = 255 is a plateau (f = 0: −255 wherever R·E ≤ 0) and |Y| below 1e-12 is taken as 0: any normal
   // there is the extreme.
   if (Math.abs(b.value) < 255 - 1e-9 && Math.abs(b.value) > 1e-6) {
-    expect(Math.abs(a.phiDeg - b.phiDeg), where).toBeLessThan(1e-3);
-    expect(Math.abs(a.thetaDeg - b.thetaDeg), where).toBeLessThan(1e-3);
+    const attained = yFinite(o, a.phiDeg, a.thetaDeg);
+    expect(Math.abs(attained - b.value), where).toBeLessThanOrEqual(1e-9 * Math.abs(b.value));
   }
 }
 
 describe('maxPixelErrorFinite against the full-grid search it replaced', () => {
-  it('finds the same extreme (1e-7 relative; the same normal where it is unique) over [L,E], r, f, eye and light', () => {
+  it('finds the same extreme (1e-7 relative; a normal attaining it, the same where it is unique) over [L,E], r, f, eye and light', () => {
     let k = 0;
     for (const leDeg of [0, 60, 120, 170, 179.9, 180])
       for (const r of [1, 10, 60])

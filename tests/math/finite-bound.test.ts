@@ -5,7 +5,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { finiteBound, type BoundScene } from '../../src/math/finite-bound.ts';
-import { powZeroBelow } from '../../src/math/models.ts';
+import { halfSteps, powZeroBelow } from '../../src/math/models.ts';
 import { cross3, norm3 } from './helpers.ts';
 import { dot, lightDir, sub, unit, yFromVectors, type V } from './first-principles.ts';
 
@@ -37,6 +37,7 @@ function scene(
     ldz,
     reZero: powZeroBelow(r),
     nhZero: powZeroBelow(f * r),
+    twoR: halfSteps(r),
   };
 }
 

@@ -9,26 +9,14 @@ import {
   type FiniteOptions,
 } from '../../src/math/finite.ts';
 import { maxPixelError } from '../../src/math/maxima.ts';
-import { DEG, dot, lightDir, normal, rel, sub, unit, yFromVectors, type V } from './first-principles.ts';
-
-/** Y from first principles for the finite scene: P = N, E and L from the positions, 0 where E·N < 0. */
-function yScene(o: FiniteOptions, phiDeg: number, thetaDeg: number): number {
-  const N = normal(phiDeg, thetaDeg);
-  const d = o.eyeDist ?? Infinity,
-    dl = o.lightDist ?? Infinity;
-  const E: V = d === Infinity ? [0, 0, 1] : unit(sub([0, 0, d], N));
-  const ld = lightDir(o.leDeg);
-  const L: V = dl === Infinity ? ld : unit(sub([dl * ld[0], 0, dl * ld[2]], N));
-  if (dot(E, N) < 0) return 0;
-  return yFromVectors(L, N, E, o.r, o.f ?? 4);
-}
+import { DEG, dot, lightDir, normal, rel, sub, unit, yFinite, type V } from './first-principles.ts';
 
 /** The brute-force extreme of largest magnitude over a grid of step h degrees (φ ≤ 180°, θ ≤ 90°). */
 function bruteMax(o: FiniteOptions, h: number): number {
   let best = 0;
   for (let t = 0; t <= 90 + 1e-9; t += h) {
     for (let p = 0; p <= 180 + 1e-9; p += h) {
-      const y = yScene(o, p, t);
+      const y = yFinite(o, p, t);
       if (Math.abs(y) > Math.abs(best)) best = y;
     }
   }
@@ -73,7 +61,7 @@ describe('errorSurfaceFinite', () => {
       const s = errorSurfaceFinite({ ...o, nPhi: 37, nTheta: 19 });
       for (let j = 0; j < 19; j++) {
         for (let i = 0; i < 37; i++) {
-          const y = yScene(o, s.phiDeg[i] as number, s.thetaDeg[j] as number);
+          const y = yFinite(o, s.phiDeg[i] as number, s.thetaDeg[j] as number);
           expect(Math.abs((s.z[j * 37 + i] as number) - y)).toBeLessThan(1e-3 + 1e-6 * Math.abs(y));
         }
       }
@@ -139,7 +127,7 @@ describe('maxPixelErrorFinite', () => {
       expect(Math.sign(m.value)).toBe(Math.sign(b));
       expect(Math.abs(m.value)).toBeGreaterThanOrEqual(Math.abs(b) - 1e-9);
       expect(rel(m.value, b)).toBeLessThan(5e-3);
-      expect(m.value).toBeCloseTo(yScene(o, m.phiDeg, m.thetaDeg), 6);
+      expect(m.value).toBeCloseTo(yFinite(o, m.phiDeg, m.thetaDeg), 6);
     }
   });
 
@@ -178,7 +166,7 @@ describe('maxPixelErrorFinite', () => {
   it('with the cut-off at infinity is maxPixelError with the cut-off, at a normal the cut-off draws', () => {
     const m = maxPixelErrorFinite({ leDeg: 150, r: 10, cutoff: true });
     expect(m).toEqual(maxPixelError(150, 10, 4, true));
-    expect(m.value).toBeCloseTo(yScene({ leDeg: 150, r: 10 }, m.phiDeg, m.thetaDeg), 6);
+    expect(m.value).toBeCloseTo(yFinite({ leDeg: 150, r: 10 }, m.phiDeg, m.thetaDeg), 6);
     const N = normal(m.phiDeg, m.thetaDeg);
     expect(dot(N, lightDir(150))).toBeGreaterThan(0);
   });

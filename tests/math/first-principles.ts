@@ -29,6 +29,22 @@ export function yFromVectors(L: V, N: V, E: V, r: number, f: number, hLimit?: V)
   return 255 * (cpow(dot(R, E), r) - cpow(dot(N, H), f * r));
 }
 
+/** Y at the paper's (φ, θ) for an eye and a light at distances (Infinity: at infinity): 0 where E·N < 0 or, cut off, N·L ≤ 0. */
+export function yFinite(
+  o: { leDeg: number; r: number; f?: number; eyeDist?: number; lightDist?: number; cutoff?: boolean },
+  phiDeg: number,
+  thetaDeg: number,
+): number {
+  const N = normal(phiDeg, thetaDeg);
+  const d = o.eyeDist ?? Infinity,
+    dl = o.lightDist ?? Infinity;
+  const E: V = d === Infinity ? [0, 0, 1] : unit(sub([0, 0, d], N));
+  const ld = lightDir(o.leDeg);
+  const L: V = dl === Infinity ? ld : unit(sub([dl * ld[0], 0, dl * ld[2]], N));
+  if (dot(E, N) < 0 || (o.cutoff && dot(N, L) <= 0)) return 0;
+  return yFromVectors(L, N, E, o.r, o.f ?? 4);
+}
+
 /** Y in the paper's frame (eye and light at infinity), [L,E] = 180° with H's limit [−1, 0, 0]. */
 export function yInfinite(leDeg: number, phiDeg: number, thetaDeg: number, r: number, f: number): number {
   const L = lightDir(leDeg);

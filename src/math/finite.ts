@@ -303,7 +303,16 @@ function squareCentre(g: ScanGrid, i: number, j: number, size: number): Float64A
   CENTRE[2] = st * (g.midSinP[kP] as number);
   const dP = (i1 - i) * g.hP,
     dT = (j1 - j) * g.hT;
-  CENTRE[3] = (Math.sqrt(dP * dP + dT * dT) * DEG) / 2;
+  // Along the meridian to the sample's θ, then along its parallel: at most dT/2 + sin θ1·dP/2, θ1 the
+  // square's largest θ (≤ 90°). Near the pole, where the grid's rows crowd, that is much the smaller.
+  const kT1 = 2 * j1;
+  if (Number.isNaN(g.midSinT[kT1])) {
+    const t = j1 * g.hT * DEG;
+    g.midCosT[kT1] = Math.cos(t);
+    g.midSinT[kT1] = Math.sin(t);
+  }
+  const l1 = dT + (g.midSinT[kT1] as number) * dP;
+  CENTRE[3] = (Math.min(l1, Math.sqrt(dP * dP + dT * dT)) * DEG) / 2;
   return CENTRE;
 }
 

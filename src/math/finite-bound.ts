@@ -119,6 +119,7 @@ export function finiteBound(s: BoundScene, nx: number, ny: number, nz: number, d
     re = Math.min(
       re0 + (4 + 3 * (kE + kL)) * delta,
       re0 + reGradient() * delta + reCurvature(kE, kL) * delta * delta,
+      reSeen(kE, kL, delta),
     );
   const sx = AT.lx + AT.ex,
     sy = AT.ly + AT.ey,
@@ -150,6 +151,26 @@ function reGradient(): number {
     gy = a * AT.ety + b * AT.lty,
     gz = a * AT.etz + b * AT.ltz;
   return Math.sqrt(gx * gx + gy * gy + gz * gz);
+}
+
+/**
+ * A bound of R·E over the normals within delta of AT's N that the eye sees: there N·E ≥ 0, so
+ * 2(N·E)(N·L) ≤ 2·max(N·E)·max(N·L, 0), and −L·E is bounded to second order. Near the rim with the light
+ * behind (N·L < 0), where R·E peaks on the rim and grows past it, this is much the tightest.
+ */
+function reSeen(kE: number, kL: number, delta: number): number {
+  const { en, nl, le, iE, iL } = AT;
+  const enMax = en + (1 + kE) * delta,
+    nlMax = nl + (1 + kL) * delta;
+  // ∇(L·E) = −(E_t − (L·E)L_t)/|light − N| − (L_t − (L·E)E_t)/|eye − N|; |(L·E)''| ≤ m_E + m_L + 2k_E k_L.
+  const gx = -iL * (AT.etx - le * AT.ltx) - iE * (AT.ltx - le * AT.etx),
+    gy = -iL * (AT.ety - le * AT.lty) - iE * (AT.lty - le * AT.ety),
+    gz = -iL * (AT.etz - le * AT.ltz) - iE * (AT.ltz - le * AT.etz);
+  const mE = kE + 2 * kE * kE,
+    mL = kL + 2 * kL * kL;
+  const leMin =
+    le - Math.sqrt(gx * gx + gy * gy + gz * gz) * delta - ((mE + mL + 2 * kE * kL) / 2) * delta * delta;
+  return 2 * Math.max(0, enMax) * Math.max(0, nlMax) - leMin;
 }
 
 /** Half a bound of |d²(R·E)/dt²| along any unit-speed great circle (4 with both at infinity; NOTES.md). */

@@ -107,7 +107,9 @@ function sceneY(s: Scene, nx: number, ny: number, nz: number): number {
     hy = ly + ey,
     hz = lz + ez;
   const h2 = hx * hx + hy * hy + hz * hz;
-  const nh = Math.min(1, h2 > 0 ? (nl + en) / Math.sqrt(h2) : 0);
+  // L = −E to rounding (|L + E| below 1e-12, the front pole at [L,E] = 180°): H is undefined, N·H taken as
+  // 0 (its limit there); the quotient of two roundings would be anything up to 1.
+  const nh = Math.min(1, h2 > 1e-24 ? (nl + en) / Math.sqrt(h2) : 0);
   return 255 * (rePow(s, re) - nhPow(s, nh));
 }
 
@@ -407,6 +409,7 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   if (s.eyeInf && s.lightInf) return maxPixelError(options.leDeg, s.r, options.f ?? 4, s.cutoff);
   sampledExponents(s.r, options.f ?? 4);
   if (s.r === 0) return { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
+  if (s.ldx === 0) return axialExtreme(s);
   const g = scanGrid(s);
   sampleBestFirst(s, g, 0);
   let best: MaxError = { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
@@ -418,6 +421,59 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
     }
   }
   return best;
+}
+
+/**
+ * maxPixelErrorFinite at [L,E] = 0° or 180°, where the eye and the light lie on the z axis and Y depends
+ * on N_z alone: its extremes are rings, found on the meridian θ = 90° (N_z = sin φ, φ ∈ [0°, 90°]) by the
+ * same steps in one dimension: a grid gridStepDeg apart, its STARTS largest local extremes of each sign,
+ * each refined by halving steps about the best point so far.
+ */
+function axialExtreme(s: Scene): MaxError {
+  const m = Math.ceil(90 / gridStepDeg(s)),
+    h = 90 / m;
+  const y = new Float64Array(m + 1);
+  for (let i = 0; i <= m; i++) y[i] = yAt(s, i * h, 90);
+  let best: MaxError = { value: 0, phiDeg: 90, thetaDeg: 90 };
+  for (const sign of [1, -1]) {
+    const tops: Start[] = [];
+    for (let i = 0; i <= m; i++) {
+      const v = sign * (y[i] as number);
+      if (v <= 0 || (i > 0 && sign * (y[i - 1] as number) > v) || (i < m && sign * (y[i + 1] as number) > v))
+        continue;
+      let at = tops.length;
+      while (at > 0 && (tops[at - 1] as Start).v < v) at--;
+      tops.splice(at, 0, { i, j: 0, v });
+      if (tops.length > STARTS) tops.pop();
+    }
+    for (const t of tops) {
+      const found = refineAxial(s, sign, t.i * h, t.v, h);
+      if (Math.abs(found.value) > Math.abs(best.value)) best = found;
+    }
+  }
+  return best;
+}
+
+/** A local maximum of sign·Y on the meridian θ = 90° near φ0 (where sign·Y = v0), φ kept in [0°, 90°], to 1e-12°. */
+function refineAxial(s: Scene, sign: number, phi0: number, v0: number, h0: number): MaxError {
+  let phi = phi0,
+    best = v0;
+  // Down to 1e-12°, finer than refine's 1e-9° (two samples a step): an extreme at the eye's silhouette,
+  // where Y drops to 0, is approached along a steep slope.
+  for (let h = h0; h > 1e-12;) {
+    const lo = phi - h,
+      hi = phi + h;
+    const vLo = lo >= 0 ? sign * yAt(s, lo, 90) : -Infinity,
+      vHi = hi <= 90 ? sign * yAt(s, hi, 90) : -Infinity;
+    if (vLo > best && vLo >= vHi) {
+      best = vLo;
+      phi = lo;
+    } else if (vHi > best) {
+      best = vHi;
+      phi = hi;
+    } else h /= 2;
+  }
+  return { value: sign * best, phiDeg: phi, thetaDeg: 90 };
 }
 
 /** A candidate start: grid sample (i, j) and its sign·Y. */

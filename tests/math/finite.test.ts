@@ -131,6 +131,33 @@ describe('maxPixelErrorFinite', () => {
     }
   });
 
+  it('at [L,E] = 0° and 180° (eye and light on one axis: a 1-D search) finds the extreme of a 0.5° grid, at a normal attaining it', () => {
+    const cases: FiniteOptions[] = [
+      // Two scenes where the 2-D search reported −255 at the front pole N = [0, 0, 1], a point light straight
+      // behind it: L = −E there, to rounding, and first principles give 0.
+      { leDeg: 180, r: 100, f: 2.8130574226379395, lightDist: 10.407277748847537 },
+      { leDeg: 180, r: 1, f: 7.566499710083008, lightDist: 21.211786874647732 },
+    ];
+    for (const leDeg of [0, 180])
+      for (const sc of [{ eyeDist: 3 }, { lightDist: 10.4 }, { eyeDist: 2, lightDist: 6 }])
+        for (const [r, f, cutoff] of [
+          [10, 4, false],
+          [100, 2.8, false],
+          [5, 16, true],
+        ] as const)
+          cases.push({ leDeg, r, f, cutoff, ...sc });
+    for (const o of cases) {
+      const m = maxPixelErrorFinite(o),
+        b = bruteMax(o, 0.5),
+        where = JSON.stringify(o);
+      expect(Math.abs(yFinite(o, m.phiDeg, m.thetaDeg) - m.value), where).toBeLessThanOrEqual(
+        1e-9 * Math.max(1, Math.abs(m.value)),
+      );
+      expect(Math.abs(m.value), where).toBeGreaterThanOrEqual(Math.abs(b) - 1e-9);
+      expect(Math.abs(m.value - b), where).toBeLessThanOrEqual(0.02 * Math.abs(b) + 1e-9);
+    }
+  });
+
   it('is maxPixelError at infinity, and within 1e-6 of it through the 2-D search at d = 1e9', () => {
     for (const leDeg of [30, 90, 150]) {
       const t = maxPixelError(leDeg, 10, 4);

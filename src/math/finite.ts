@@ -441,10 +441,7 @@ function axialExtreme(s: Scene): MaxError {
       const v = sign * (y[i] as number);
       if (v <= 0 || (i > 0 && sign * (y[i - 1] as number) > v) || (i < m && sign * (y[i + 1] as number) > v))
         continue;
-      let at = tops.length;
-      while (at > 0 && (tops[at - 1] as Start).v < v) at--;
-      tops.splice(at, 0, { i, j: 0, v });
-      if (tops.length > STARTS) tops.pop();
+      keepTop(tops, { i, j: 0, v });
     }
     for (const t of tops) {
       const found = refineAxial(s, sign, t.i * h, t.v, h);
@@ -483,6 +480,14 @@ interface Start {
   v: number;
 }
 
+/** Inserts `start` into `top`, kept in falling order of v (ties in the order found) and at most STARTS long. */
+function keepTop(top: Start[], start: Start): void {
+  let at = top.length;
+  while (at > 0 && (top[at - 1] as Start).v < start.v) at--;
+  top.splice(at, 0, start);
+  if (top.length > STARTS) top.pop();
+}
+
 /**
  * For each sign (+1, then −1), the (i, j) of the STARTS largest sampled values of sign·Y that are ≥ their 8
  * neighbours (and > 0), ties in the order found; a sample no larger than the STARTS-th so far is not tested
@@ -504,10 +509,7 @@ function localExtremes(g: ScanGrid): [[number, number][], [number, number][]] {
           v = sign * y;
         if (top.length === STARTS && v <= (top[STARTS - 1] as Start).v) continue;
         if (!isLocalMax(g, block, i, j, sign, v)) continue;
-        let at = top.length;
-        while (at > 0 && (top[at - 1] as Start).v < v) at--;
-        top.splice(at, 0, { i, j, v });
-        if (top.length > STARTS) top.pop();
+        keepTop(top, { i, j, v });
       }
     }
   }

@@ -108,4 +108,48 @@ describe('finiteBound', () => {
     expect(checked).toBeGreaterThan(20_000);
     expect(tight).toBeGreaterThan(100);
   });
+
+  it('holds near the rim with the light behind the sphere, where R·E is largest on the rim and grows past it', () => {
+    // The case the bound over the seen normals (N·E ≥ 0) is for: centres within a few degrees of the
+    // silhouette, [L,E] up to 180°, the samples on both sides of it (those the eye cannot see count as 0).
+    const rand = lcg(11);
+    let checked = 0,
+      tight = 0;
+    for (const leDeg of [150, 170, 179, 179.9, 180])
+      for (const [eye, light] of [
+        [Infinity, 3],
+        [Infinity, 10],
+        [Infinity, 50],
+        [20, 10],
+        [5, Infinity],
+      ] as const)
+        for (const [r, f] of [
+          [10, 4],
+          [1000, 16],
+        ] as const) {
+          const s = scene(leDeg, r, f, eye, light, false);
+          const rimZ = eye === Infinity ? 0 : 1 / eye;
+          for (let c = 0; c < 16; c++) {
+            const delta = 10 ** (-3.5 + 2.5 * rand());
+            // A normal at N_z = rimZ + a few hundredths, at a random azimuth round the z axis.
+            const nz = rimZ + 0.05 * rand() ** 2,
+              a = 2 * Math.PI * rand(),
+              t = Math.sqrt(1 - nz * nz);
+            const N0: V = [t * Math.cos(a), t * Math.sin(a), nz];
+            const b = finiteBound(s, N0[0], N0[1], N0[2], delta);
+            let largest = 0;
+            for (let k = 0; k < 48; k++) {
+              const N = along(N0, 2 * Math.PI * rand(), delta * (k < 24 ? 1 : rand()));
+              largest = Math.max(largest, Math.abs(yAt(s, N)));
+              checked++;
+            }
+            expect(largest, JSON.stringify({ leDeg, eye, light, r, f, N0, delta })).toBeLessThanOrEqual(
+              b * (1 + 1e-9) + 1e-9,
+            );
+            if (largest > 1 && largest > 0.8 * b) tight++;
+          }
+        }
+    expect(checked).toBeGreaterThan(10_000);
+    expect(tight).toBeGreaterThan(50);
+  });
 });

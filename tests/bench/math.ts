@@ -84,6 +84,17 @@ const CASES: Case<never>[] = [
     name: 'maxErrorAgainstDistance (24 distances)',
     goalMs: 100,
     settings: sweepSettings,
+    // r off the controls' steps of ½ takes (R·E)^r by log and exp, not by squaring (finite-bound.ts, rePow).
+    beyond: {
+      label: "r off the controls' steps of ½",
+      settings: [170, 179.9].map((leDeg) => ({
+        ...sweepSettings[0]!,
+        leDeg,
+        r: 999.7,
+        f: 16,
+        vary: 'light' as const,
+      })),
+    },
     now: (o: DistanceSweepOptions) => maxErrorAgainstDistance(o),
     before: (o: DistanceSweepOptions) => sweepBefore(o),
     show: (o: DistanceSweepOptions) => `le ${o.leDeg}, r ${o.r}, f ${o.f}, ${o.vary} 1.5–50`,
@@ -92,6 +103,10 @@ const CASES: Case<never>[] = [
     name: 'maxPixelErrorFinite',
     goalMs: 10,
     settings: finiteSettings,
+    beyond: {
+      label: "r off the controls' steps of ½",
+      settings: [170, 179.9].map((leDeg) => ({ leDeg, r: 999.7, f: 16, lightDist: 50 })),
+    },
     now: (o: FiniteOptions) => maxPixelErrorFinite(o),
     before: (o: FiniteOptions) => finiteBefore(o),
     show: (o: FiniteOptions) =>

@@ -172,9 +172,6 @@ describe('fig=surface', () => {
         label = (await hover.textContent({ timeout: 1000 }).catch(() => '')) ?? '';
         if (label.includes('N = [')) break;
       }
-      // The readout is written by the hover channel's listener, so it proves setHover was called.
-      const readout = (await page.textContent('.figure5 .plot-readout')) ?? '';
-      expect(readout).toContain('Hovered on Figure 5');
       const parts = (text: string) => {
         const t = text.replaceAll('−', '-');
         const angles = /φ = ([\d.]+)°, θ = ([\d.]+)°/.exec(t);
@@ -188,6 +185,27 @@ describe('fig=surface', () => {
           nu: rn?.[2],
         };
       };
+      // The readout is written by the hover channel's listener, so it proves setHover was called. The label
+      // and the readout follow the pointer on different frames: on a loaded machine one may still show an
+      // earlier position, so both are read again, the pointer still, until they name the same (φ, θ).
+      let readout = '';
+      await expect
+        .poll(
+          async () => {
+            readout = (await page.textContent('.figure5 .plot-readout')) ?? '';
+            const text = await page
+              .locator('.hovertext', { hasText: 'N = [' })
+              .first()
+              .textContent({ timeout: 1000 })
+              .catch(() => null);
+            if (text) label = text;
+            const [x, y] = [parts(label), parts(readout)];
+            return x.phi === y.phi && x.theta === y.theta;
+          },
+          { timeout: 20_000 },
+        )
+        .toBe(true);
+      expect(readout).toContain('Hovered on Figure 5');
       const a = parts(label),
         b = parts(readout);
       expect(a.n).toHaveLength(3);

@@ -408,11 +408,13 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   const s = sceneOf(options);
   if (s.eyeInf && s.lightInf) return maxPixelError(options.leDeg, s.r, options.f ?? 4, s.cutoff);
   sampledExponents(s.r, options.f ?? 4);
-  if (s.r === 0) return { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
-  if (s.ldx === 0) return axialExtreme(s);
+  // Where every |Y| is 0 (or taken as 0, or r = 0), the highlight's direction H is returned.
+  const none: MaxError = { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
+  if (s.r === 0) return none;
+  if (s.ldx === 0) return axialExtreme(s, none);
   const g = scanGrid(s);
   sampleBestFirst(s, g, 0);
-  let best: MaxError = { value: 0, phiDeg: 90 - options.leDeg / 2, thetaDeg: 90 };
+  let best = none;
   const starts = localExtremes(g);
   for (const sign of [1, -1]) {
     for (const [i, j] of starts[sign > 0 ? 0 : 1]) {
@@ -427,14 +429,14 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
  * maxPixelErrorFinite at [L,E] = 0° or 180°, where the eye and the light lie on the z axis and Y depends
  * on N_z alone: its extremes are rings, found on the meridian θ = 90° (N_z = sin φ, φ ∈ [0°, 90°]) by the
  * same steps in one dimension: a grid gridStepDeg apart, its STARTS largest local extremes of each sign,
- * each refined by halving steps about the best point so far.
+ * each refined by halving steps about the best point so far; `none` where every |Y| is 0.
  */
-function axialExtreme(s: Scene): MaxError {
+function axialExtreme(s: Scene, none: MaxError): MaxError {
   const m = Math.ceil(90 / gridStepDeg(s)),
     h = 90 / m;
   const y = new Float64Array(m + 1);
   for (let i = 0; i <= m; i++) y[i] = yAt(s, i * h, 90);
-  let best: MaxError = { value: 0, phiDeg: 90, thetaDeg: 90 };
+  let best = none;
   for (const sign of [1, -1]) {
     const tops: Start[] = [];
     for (let i = 0; i <= m; i++) {

@@ -158,6 +158,16 @@ describe('maxPixelErrorFinite', () => {
     }
   });
 
+  it('where every |Y| is 0 returns 0 at H, in the 1-D search as in the 2-D one', () => {
+    // [L,E] = 180° with the cut-off and the light directional: every normal the eye sees has N·L ≤ 0.
+    for (const leDeg of [180, 179.999])
+      expect(maxPixelErrorFinite({ leDeg, r: 10, eyeDist: 3, cutoff: true })).toEqual({
+        value: 0,
+        phiDeg: 90 - leDeg / 2,
+        thetaDeg: 90,
+      });
+  });
+
   it('is maxPixelError at infinity, and within 1e-6 of it through the 2-D search at d = 1e9', () => {
     for (const leDeg of [30, 90, 150]) {
       const t = maxPixelError(leDeg, 10, 4);

@@ -2,8 +2,8 @@
  * The two specular models (section "Some History"): Phong's (R·E)^r and Blinn's (N·H)^n. Negative dot
  * products are clamped to 0 and those past 1 (a rounding of unit vectors) to 1, and 0^0 = 1, so an exponent of 0 gives a constant 1. With `cutoff`, the term
  * is 0 where N·L ≤ 0, as most renderers do (the discontinuity the paper points out in Figure 2).
- * The GLSL chunks in src/shaders mirror these functions under the same names (stepPow, a CPU loop's
- * clampedPow, has no twin). The three model functions check their arguments (a RangeError names a
+ * The GLSL chunks in src/shaders mirror these functions under the same names (stepPow and
+ * powZeroBelow, a CPU loop's shortcuts to clampedPow, have no twin). The three model functions check their arguments (a RangeError names a
  * non-finite dot product or a negative or non-finite exponent); the inner loops of the error surfaces,
  * searches and quadratures call clampedPow on numbers already checked.
  */

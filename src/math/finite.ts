@@ -425,17 +425,26 @@ export function maxPixelErrorFinite(options: FiniteOptions): MaxError {
   return best;
 }
 
+/** Samples at most of axialExtreme's grid (about 25 ms; reached at r = 1000 with the eye or light within 0.013 of the sphere). */
+const AXIAL_SAMPLES = 1 << 16;
+
 /**
  * maxPixelErrorFinite at [L,E] = 0° or 180°, where the eye and the light lie on the z axis and Y depends
- * on N_z alone: its extremes are rings, found on the meridian θ = 90° (N_z = sin φ, φ ∈ [0°, 90°]) by the
- * same steps in one dimension: a grid gridStepDeg apart, its STARTS largest local extremes of each sign,
- * each refined by halving steps about the best point so far; `none` where every |Y| is 0.
+ * on N_z alone: its extremes are rings, found on the meridian θ = 90° (N_z = sin φ) in one dimension: a
+ * grid over the part the eye sees (N_z ≥ 1/d), its STARTS largest local extremes of each sign, each refined
+ * by halving steps about the best point so far; `none` where every |Y| is 0. The grid's step is
+ * gridStepDeg's over 1 + k, k = 1/(d − 1) of the nearer of the eye and the light: E and L turn up to k
+ * times as fast as N, so features near a close eye or light are that much narrower (a 2-D grid at
+ * gridStepDeg met them by the many distances its samples lie at from the axis).
  */
 function axialExtreme(s: Scene, none: MaxError): MaxError {
-  const m = Math.ceil(90 / gridStepDeg(s)),
-    h = 90 / m;
+  const k = Math.max(s.eyeInf ? 0 : 1 / (s.eyeDist - 1), s.lightInf ? 0 : 1 / (s.lightDist - 1));
+  // With the eye near, from 1e-12° inside its silhouette N_z = 1/d, where a rounding decides whether it sees N.
+  const lo = s.eyeInf ? 0 : Math.asin(1 / s.eyeDist) / DEG + 1e-12;
+  const m = Math.min(AXIAL_SAMPLES, Math.ceil(((90 - lo) * (1 + k)) / gridStepDeg(s))),
+    h = (90 - lo) / m;
   const y = new Float64Array(m + 1);
-  for (let i = 0; i <= m; i++) y[i] = yAt(s, i * h, 90);
+  for (let i = 0; i <= m; i++) y[i] = yAt(s, lo + i * h, 90);
   let best = none;
   for (const sign of [1, -1]) {
     const tops: Start[] = [];
@@ -446,30 +455,30 @@ function axialExtreme(s: Scene, none: MaxError): MaxError {
       keepTop(tops, { i, j: 0, v });
     }
     for (const t of tops) {
-      const found = refineAxial(s, sign, t.i * h, t.v, h);
+      const found = refineAxial(s, sign, Math.min(90, lo + t.i * h), t.v, h, lo);
       if (Math.abs(found.value) > Math.abs(best.value)) best = found;
     }
   }
   return best;
 }
 
-/** A local maximum of sign·Y on the meridian θ = 90° near φ0 (where sign·Y = v0), φ kept in [0°, 90°], to 1e-12°. */
-function refineAxial(s: Scene, sign: number, phi0: number, v0: number, h0: number): MaxError {
+/** A local maximum of sign·Y on the meridian θ = 90° near φ0 (where sign·Y = v0), φ kept in [lo, 90°], to 1e-12°. */
+function refineAxial(s: Scene, sign: number, phi0: number, v0: number, h0: number, lo: number): MaxError {
   let phi = phi0,
     best = v0;
   // Down to 1e-12°, finer than refine's 1e-9° (two samples a step): an extreme at the eye's silhouette,
   // where Y drops to 0, is approached along a steep slope.
   for (let h = h0; h > 1e-12;) {
-    const lo = phi - h,
-      hi = phi + h;
-    const vLo = lo >= 0 ? sign * yAt(s, lo, 90) : -Infinity,
-      vHi = hi <= 90 ? sign * yAt(s, hi, 90) : -Infinity;
+    const down = phi - h,
+      up = phi + h;
+    const vLo = down >= lo ? sign * yAt(s, down, 90) : -Infinity,
+      vHi = up <= 90 ? sign * yAt(s, up, 90) : -Infinity;
     if (vLo > best && vLo >= vHi) {
       best = vLo;
-      phi = lo;
+      phi = down;
     } else if (vHi > best) {
       best = vHi;
-      phi = hi;
+      phi = up;
     } else h /= 2;
   }
   return { value: sign * best, phiDeg: phi, thetaDeg: 90 };

@@ -57,6 +57,18 @@ describe('maxPixelErrorFinite against the full-grid search it replaced', () => {
           for (const sc of SCENES) expectSameExtreme({ leDeg, r, f, ...sc, cutoff: k++ % 2 === 1 });
   }, 180_000);
 
+  it('finds the same extreme at [L,E] = 0° and 180° with the eye or the light within 0.002 of the sphere', () => {
+    // The 1-D search on the axis once missed these (its grid did not follow how fast E and L turn near a
+    // close eye or light); the first, at [L,E] = 0°, had given −3e-12 against 120.39.
+    for (const o of [
+      { leDeg: 0, r: 100, f: 16, eyeDist: 3, lightDist: 1.0001 },
+      { leDeg: 180, r: 2.3, f: 0.01, eyeDist: 1.002 },
+      { leDeg: 0, r: 10, f: 4, eyeDist: 1.001 },
+      { leDeg: 180, r: 10, f: 4, lightDist: 1.001, eyeDist: 2 },
+    ])
+      expectSameExtreme(o);
+  });
+
   it('finds the same extreme at r = 1000 (the worst settings of the bench: the widest grids and the tightest lobes)', () => {
     // Each scene at f = 4 and 16, the [L,E] going round 0°–179° (each about three times), the cut-off on
     // every third: the full-grid search takes ~0.4 s a case at r = 1000, so not every combination.

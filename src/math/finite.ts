@@ -107,7 +107,7 @@ function sceneY(s: Scene, nx: number, ny: number, nz: number): number {
     hy = ly + ey,
     hz = lz + ez;
   const h2 = hx * hx + hy * hy + hz * hz;
-  // L = −E to rounding (|L + E| below 1e-12, the front pole at [L,E] = 180°): H is undefined, N·H taken as
+  // L = −E to rounding (|L + E| ≤ 1e-12, the front pole at [L,E] = 180°): H is undefined, N·H taken as
   // 0 (its limit there); the quotient of two roundings would be anything up to 1.
   const nh = Math.min(1, h2 > 1e-24 ? (nl + en) / Math.sqrt(h2) : 0);
   return 255 * (rePow(s, re) - nhPow(s, nh));

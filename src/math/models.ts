@@ -16,7 +16,7 @@ export function clampedPow(x: number, e: number): number {
   return x > 0 ? Math.exp(e * Math.log(x)) : e === 0 ? 1 : 0;
 }
 
-/** The x below which clampedPow(x, e) is exactly 0, e·log x being below −745 where exp underflows; −∞ for e = 0. */
+/** The x below which clampedPow(x, e) is exactly 0, e·log x being below −750, past exp's underflow (−745.1); −∞ for e = 0. */
 export function powZeroBelow(e: number): number {
   // A margin of 5 past the underflow keeps a rounding of log x from mattering: a skip by this returns the
   // same 0 that clampedPow would.

@@ -183,7 +183,7 @@ describe('powZeroBelow: where clampedPow underflows to exactly 0', () => {
   it('is close to the true underflow point, so the skip is not idle: x a little above it gives a power > 0', () => {
     for (const e of [1, 4, 40, 1000, 16_000]) {
       const zero = powZeroBelow(e);
-      // exp underflows near −745.13; at e·log x = −740 the power is a normal number, above the threshold.
+      // exp underflows near −745.13; at e·log x = −740 the power is still above 0 (a subnormal number).
       expect(clampedPow(Math.exp(-740 / e), e)).toBeGreaterThan(0);
       expect(Math.exp(-740 / e)).toBeGreaterThan(zero);
     }

@@ -58,6 +58,27 @@ function along(N0: V, a: number, t: number): V {
   return unit([0, 1, 2].map((k) => Math.cos(t) * N0[k]! + Math.sin(t) * T[k]!));
 }
 
+/**
+ * The largest |Y| over 48 normals within delta of N0 (half on the circle of radius delta, half inside it),
+ * and how many of them had N_z ≥ 0 (the others, which no eye sees, are skipped).
+ */
+function largestNear(
+  s: BoundScene,
+  N0: V,
+  delta: number,
+  rand: () => number,
+): { largest: number; sampled: number } {
+  let largest = 0,
+    sampled = 0;
+  for (let k = 0; k < 48; k++) {
+    const N = along(N0, 2 * Math.PI * rand(), delta * (k < 24 ? 1 : rand()));
+    if (N[2] < 0) continue;
+    largest = Math.max(largest, Math.abs(yAt(s, N)));
+    sampled++;
+  }
+  return { largest, sampled };
+}
+
 /** A unit normal with N_z ≥ 0 close to where R·E or N·H peaks for the scene (the bisector of L and E seen from the centre). */
 function nearPeak(s: BoundScene, rand: () => number, spread: number): V {
   const L: V = [s.ldx, 0, s.ldz];
@@ -91,13 +112,8 @@ describe('finiteBound', () => {
             const delta = 10 ** (-4 + 3.5 * rand());
             const N0 = c < 8 ? nearPeak(s, rand, 0.3) : nearPeak(s, rand, 1.5);
             const b = finiteBound(s, N0[0], N0[1], N0[2], delta);
-            let largest = 0;
-            for (let k = 0; k < 48; k++) {
-              const N = along(N0, 2 * Math.PI * rand(), delta * (k < 24 ? 1 : rand()));
-              if (N[2] < 0) continue;
-              largest = Math.max(largest, Math.abs(yAt(s, N)));
-              checked++;
-            }
+            const { largest, sampled } = largestNear(s, N0, delta, rand);
+            checked += sampled;
             expect(largest, JSON.stringify({ leDeg, eye, light, r, f, N0, delta })).toBeLessThanOrEqual(
               b * (1 + 1e-9) + 1e-9,
             );
@@ -111,7 +127,8 @@ describe('finiteBound', () => {
 
   it('holds near the rim with the light behind the sphere, where R·E is largest on the rim and grows past it', () => {
     // The case the bound over the seen normals (N·E ≥ 0) is for: centres within a few degrees of the
-    // silhouette, [L,E] up to 180°, the samples on both sides of it (those the eye cannot see count as 0).
+    // silhouette, [L,E] up to 180°, the samples on both sides of it (those the eye cannot see count as 0, or,
+    // with N_z < 0, are skipped).
     const rand = lcg(11);
     let checked = 0,
       tight = 0;
@@ -137,12 +154,8 @@ describe('finiteBound', () => {
               t = Math.sqrt(1 - nz * nz);
             const N0: V = [t * Math.cos(a), t * Math.sin(a), nz];
             const b = finiteBound(s, N0[0], N0[1], N0[2], delta);
-            let largest = 0;
-            for (let k = 0; k < 48; k++) {
-              const N = along(N0, 2 * Math.PI * rand(), delta * (k < 24 ? 1 : rand()));
-              largest = Math.max(largest, Math.abs(yAt(s, N)));
-              checked++;
-            }
+            const { largest, sampled } = largestNear(s, N0, delta, rand);
+            checked += sampled;
             expect(largest, JSON.stringify({ leDeg, eye, light, r, f, N0, delta })).toBeLessThanOrEqual(
               b * (1 + 1e-9) + 1e-9,
             );
